@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.21)
+
+# The version lives in include/lbdem/version.hpp; read it so there is one source of truth.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/include/lbdem/version.hpp" _lbdem_version_hpp)
+string(REGEX MATCH "LBDEM_VERSION_MAJOR ([0-9]+)" _ "${_lbdem_version_hpp}")
+set(_major "${CMAKE_MATCH_1}")
+string(REGEX MATCH "LBDEM_VERSION_MINOR ([0-9]+)" _ "${_lbdem_version_hpp}")
+set(_minor "${CMAKE_MATCH_1}")
+string(REGEX MATCH "LBDEM_VERSION_PATCH ([0-9]+)" _ "${_lbdem_version_hpp}")
+set(_patch "${CMAKE_MATCH_1}")
+
+project(lbdem VERSION ${_major}.${_minor}.${_patch} LANGUAGES CXX
+        DESCRIPTION "Header-only LBM-DEM library for fluid-immersed granular flow")
+
+option(LBDEM_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(LBDEM_BUILD_EXAMPLES "Build the example drivers" ${PROJECT_IS_TOP_LEVEL})
+option(LBDEM_BUILD_BENCHMARKS "Build the micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(LBDEM_WERROR "Treat warnings as errors on lbdem's own targets" OFF)
+option(LBDEM_NATIVE "Compile lbdem's own targets with -march=native" ${PROJECT_IS_TOP_LEVEL})
+
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+# --- the library: an INTERFACE target ------------------------------------------------------------
+add_library(lbdem INTERFACE)
+add_library(lbdem::lbdem ALIAS lbdem)
+target_compile_features(lbdem INTERFACE cxx_std_20)
+target_include_directories(lbdem INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(lbdem INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# --- warnings and flags for our own targets only (never forced on consumers) ---------------------
+add_library(lbdem_project_options INTERFACE)
+target_compile_options(lbdem_project_options INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>
+  $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${LBDEM_WERROR}>>:-Werror>
+  $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${LBDEM_NATIVE}>>:-march=native>)
+
+# --- install + export -----------------------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS lbdem EXPORT lbdemTargets)
+install(EXPORT lbdemTargets NAMESPACE lbdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lbdem)
+configure_package_config_file(cmake/lbdemConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/lbdemConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lbdem)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lbdemConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lbdemConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/lbdemConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lbdem)
+
+if(LBDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LBDEM_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(LBDEM_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

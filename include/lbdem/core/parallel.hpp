@@ -1,0 +1,33 @@
+#pragma once
+// Parallel loops. OpenMP over the outer loop with a static schedule, so that the thread that
+// first touches a slab (first-touch initialization) is the one that later updates it.
+#include "lbdem/core/types.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace lbdem {
+
+/// Number of threads a parallel region will use.
+inline int thread_count() {
+#if defined(_OPENMP)
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+/// Calls f(i) for i in [begin, end), split statically over threads. f must be thread-safe for
+/// distinct i.
+template <class F>
+void parallel_for(index_t begin, index_t end, F&& f) {
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static)
+  for (index_t i = begin; i < end; ++i) f(i);
+#else
+  for (index_t i = begin; i < end; ++i) f(i);
+#endif
+}
+
+}  // namespace lbdem

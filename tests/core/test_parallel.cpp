@@ -1,0 +1,13 @@
+#include "lbdem/core/parallel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+TEST(ParallelFor, VisitsEveryIndexExactlyOnce) {
+  std::vector<int> hits(10007, 0);
+  lbdem::parallel_for(0, static_cast<lbdem::index_t>(hits.size()),
+                      [&](lbdem::index_t i) { hits[static_cast<std::size_t>(i)] += 1; });
+  for (int h : hits) ASSERT_EQ(h, 1);
+  EXPECT_GE(lbdem::thread_count(), 1);
+}

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the Debian packages lbdem needs, only those that are missing.
+set -euo pipefail
+need=()
+for p in cmake ninja-build g++ clang libomp-dev libeigen3-dev libgtest-dev libgmock-dev \
+         libbenchmark-dev; do
+  dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
+done
+if ((${#need[@]})); then
+  echo "lbdem: installing missing packages: ${need[*]}"
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need[@]}"
+fi
