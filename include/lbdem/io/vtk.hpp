@@ -1,0 +1,712 @@
+#pragma once
+// VTK XML output for ParaView: `.vti` image data (fluid and CG grids), `.vtp` poly data
+// (particles as points with per-point arrays) and `.pvd` time series.
+//
+//   io::ImageData img(io::Centering::point, {nx, ny, nz}, origin, {dx, dx, dx});
+//   img.scalar("density", rho.data()).vector("velocity", {ux.data(), uy.data(), uz.data()});
+//   img.write(dir / "fluid_000100.vti");
+//
+//   io::PolyData parts(n);
+//   parts.points({x.data(), y.data(), z.data()}).scalar("radius", r.data()).scalar("id",
+//   id.data()); parts.write(dir / "particles_000100.vtp", {io::VtkFormat::ascii});
+//
+//   io::PvdWriter series(dir / "fluid.pvd");
+//   series.add(t, dir / "fluid_000100.vti");  // rewrites fluid.pvd: valid after every step
+//
+// The writers only *view* the caller's arrays (no copy until write()): keep them alive and
+// unchanged until then. Arrays are x-fastest (index = x + nx (y + ny z)), scalars one value per
+// point/cell, vectors either interleaved (xyzxyz…) or one pointer per component (structure of
+// arrays, a null pointer writes zeros there). Vectors are always written with 3 components (2D
+// data gets a zero z) because ParaView's glyph and stream filters expect that. Values are written
+// as given: physical units are the caller's job (units::Converter). float arrays are written as
+// Float32, double as Float64, integers as Int32/Int64, std::uint8_t as UInt8.
+//
+// Formats: ascii (readable, large) or binary: each DataArray inline as base64 of
+// [byte count][raw little/big-endian data], the byte count a UInt32 or UInt64 as the VTKFile
+// header_type says (UInt64 by default, no 4 GiB limit). This is VTK's own layout for
+// uncompressed inline binary (version="1.0"), read by ParaView ≥ 5 / VTK ≥ 6.
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "lbdem/core/error.hpp"
+#include "lbdem/core/types.hpp"
+
+namespace lbdem::io {
+
+enum class VtkFormat { ascii, binary };
+enum class VtkHeaderType { uint32, uint64 };
+
+struct VtkOptions {
+  VtkFormat format = VtkFormat::binary;
+  VtkHeaderType header = VtkHeaderType::uint64;  // binary only
+};
+
+/// Where image-data values live: on the grid points, or one per cell between them.
+enum class Centering { point, cell };
+
+/// Element types a VTK array can be written from.
+template <class T>
+concept VtkScalar =
+    std::same_as<T, float> || std::same_as<T, double> || std::same_as<T, std::int32_t> ||
+    std::same_as<T, std::int64_t> || std::same_as<T, std::uint8_t> || std::same_as<T, long long>;
+
+namespace detail {
+
+enum class VtkType { float32, float64, int32, int64, uint8 };
+
+template <VtkScalar T>
+constexpr VtkType vtk_type_of() {
+  if constexpr (std::is_same_v<T, float>)
+    return VtkType::float32;
+  else if constexpr (std::is_same_v<T, double>)
+    return VtkType::float64;
+  else if constexpr (std::is_same_v<T, std::int32_t>)
+    return VtkType::int32;
+  else if constexpr (std::is_same_v<T, std::uint8_t>)
+    return VtkType::uint8;
+  else
+    return VtkType::int64;  // int64_t and long long
+}
+
+inline const char* vtk_type_name(VtkType t) {
+  switch (t) {
+    case VtkType::float32:
+      return "Float32";
+    case VtkType::float64:
+      return "Float64";
+    case VtkType::int32:
+      return "Int32";
+    case VtkType::int64:
+      return "Int64";
+    case VtkType::uint8:
+      return "UInt8";
+  }
+  return "?";
+}
+
+inline std::size_t vtk_type_size(VtkType t) {
+  switch (t) {
+    case VtkType::float32:
+      return 4;
+    case VtkType::float64:
+      return 8;
+    case VtkType::int32:
+      return 4;
+    case VtkType::int64:
+      return 8;
+    case VtkType::uint8:
+      return 1;
+  }
+  return 0;
+}
+
+/// A non-owning view of one array: `components` component pointers, each with a stride in
+/// elements; a null component reads as zero. `owned` holds arrays the writer generates itself.
+struct VtkArrayView {
+  std::string name;
+  VtkType type = VtkType::float64;
+  int components = 1;
+  index_t tuples = 0;
+  std::vector<const void*> comp;
+  std::vector<index_t> stride;
+  std::vector<std::int64_t> owned;  // generated data (poly-data connectivity/offsets)
+
+  /// Copies element (i, c) as raw bytes to `dst` (vtk_type_size bytes).
+  void copy_element(index_t i, int c, unsigned char* dst) const {
+    const std::size_t sz = vtk_type_size(type);
+    const void* p = comp[static_cast<std::size_t>(c)];
+    if (p == nullptr) {
+      std::memset(dst, 0, sz);
+      return;
+    }
+    const auto* base = static_cast<const unsigned char*>(p);
+    std::memcpy(dst, base + static_cast<std::size_t>(i * stride[static_cast<std::size_t>(c)]) * sz,
+                sz);
+  }
+
+  /// Element (i, c) as text for the ascii format (shortest round-trip representation).
+  void append_text(index_t i, int c, std::string& out) const {
+    unsigned char raw[8];
+    copy_element(i, c, raw);
+    char buf[40];
+    std::to_chars_result res{};
+    switch (type) {
+      case VtkType::float32: {
+        float v;
+        std::memcpy(&v, raw, 4);
+        res = std::to_chars(buf, buf + sizeof buf, v);
+        break;
+      }
+      case VtkType::float64: {
+        double v;
+        std::memcpy(&v, raw, 8);
+        res = std::to_chars(buf, buf + sizeof buf, v);
+        break;
+      }
+      case VtkType::int32: {
+        std::int32_t v;
+        std::memcpy(&v, raw, 4);
+        res = std::to_chars(buf, buf + sizeof buf, v);
+        break;
+      }
+      case VtkType::int64: {
+        std::int64_t v;
+        std::memcpy(&v, raw, 8);
+        res = std::to_chars(buf, buf + sizeof buf, v);
+        break;
+      }
+      case VtkType::uint8:
+        res = std::to_chars(buf, buf + sizeof buf, unsigned{raw[0]});
+        break;
+    }
+    out.append(buf, res.ptr);
+  }
+};
+
+template <VtkScalar T>
+VtkArrayView make_view(std::string name, int components, index_t tuples,
+                       std::vector<const void*> comp, std::vector<index_t> stride) {
+  VtkArrayView v;
+  v.name = std::move(name);
+  v.type = vtk_type_of<T>();
+  v.components = components;
+  v.tuples = tuples;
+  v.comp = std::move(comp);
+  v.stride = std::move(stride);
+  return v;
+}
+
+/// Interleaved data with `given` components per tuple, written with `written` components
+/// (padding with zeros when written > given).
+template <VtkScalar T>
+VtkArrayView interleaved(std::string name, const T* data, int given, int written, index_t tuples) {
+  require(data != nullptr || tuples == 0, "VTK array '", name, "' has a null data pointer");
+  require(given >= 1 && given <= written, "VTK array '", name, "': ", given,
+          " components given, at most ", written, " allowed");
+  std::vector<const void*> comp(static_cast<std::size_t>(written), nullptr);
+  std::vector<index_t> stride(static_cast<std::size_t>(written), given);
+  for (int c = 0; c < given; ++c) comp[static_cast<std::size_t>(c)] = data + c;
+  return make_view<T>(std::move(name), written, tuples, std::move(comp), std::move(stride));
+}
+
+template <VtkScalar T>
+VtkArrayView soa3(std::string name, const std::array<const T*, 3>& c, index_t tuples) {
+  require(c[0] != nullptr || c[1] != nullptr || c[2] != nullptr || tuples == 0, "VTK vector '",
+          name, "' has only null component pointers");
+  return make_view<T>(std::move(name), 3, tuples, {c[0], c[1], c[2]}, {1, 1, 1});
+}
+
+inline std::string xml_escape(std::string_view s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+/// Streams base64 (RFC 4648, with padding) to an ostream in chunks.
+class Base64Stream {
+ public:
+  explicit Base64Stream(std::ostream& os) : os_(os) {}
+  void put(const unsigned char* p, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) {
+      pending_[npending_++] = p[k];
+      if (npending_ == 3) {
+        emit3();
+        npending_ = 0;
+      }
+    }
+    if (out_.size() > (1u << 16)) flush_text();
+  }
+  void finish() {
+    static constexpr char tab[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    if (npending_ > 0) {
+      const unsigned a = pending_[0], b = npending_ > 1 ? pending_[1] : 0u;
+      out_ += tab[a >> 2];
+      out_ += tab[((a & 3u) << 4) | (b >> 4)];
+      out_ += npending_ > 1 ? tab[(b & 15u) << 2] : '=';
+      out_ += '=';
+      npending_ = 0;
+    }
+    flush_text();
+  }
+
+ private:
+  void emit3() {
+    static constexpr char tab[] =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    const unsigned a = pending_[0], b = pending_[1], c = pending_[2];
+    out_ += tab[a >> 2];
+    out_ += tab[((a & 3u) << 4) | (b >> 4)];
+    out_ += tab[((b & 15u) << 2) | (c >> 6)];
+    out_ += tab[c & 63u];
+  }
+  void flush_text() {
+    os_.write(out_.data(), static_cast<std::streamsize>(out_.size()));
+    out_.clear();
+  }
+  std::ostream& os_;
+  std::string out_;
+  unsigned char pending_[3] = {0, 0, 0};
+  std::size_t npending_ = 0;
+};
+
+inline void write_data_array(std::ostream& os, const VtkArrayView& a, const VtkOptions& opt,
+                             const char* indent) {
+  os << indent << "<DataArray type=\"" << vtk_type_name(a.type) << "\" Name=\""
+     << xml_escape(a.name) << "\" NumberOfComponents=\"" << a.components << "\" format=\""
+     << (opt.format == VtkFormat::ascii ? "ascii" : "binary") << "\">\n"
+     << indent << "  ";
+  const std::size_t sz = vtk_type_size(a.type);
+  if (opt.format == VtkFormat::ascii) {
+    std::string line;
+    for (index_t i = 0; i < a.tuples; ++i) {
+      for (int c = 0; c < a.components; ++c) {
+        a.append_text(i, c, line);
+        line += ' ';
+      }
+      if (line.size() > 100) {  // keep lines short for editors; readers ignore whitespace
+        os << line << '\n' << indent << "  ";
+        line.clear();
+      }
+    }
+    os << line << '\n';
+  } else {
+    Base64Stream b64(os);
+    const std::uint64_t nbytes =
+        static_cast<std::uint64_t>(a.tuples) * static_cast<std::uint64_t>(a.components) * sz;
+    if (opt.header == VtkHeaderType::uint32) {
+      require(nbytes <= 0xFFFFFFFFull, "VTK array '", a.name, "' has ", nbytes,
+              " bytes, too many for a UInt32 header: use VtkHeaderType::uint64");
+      const auto h = static_cast<std::uint32_t>(nbytes);
+      b64.put(reinterpret_cast<const unsigned char*>(&h), sizeof h);
+    } else {
+      b64.put(reinterpret_cast<const unsigned char*>(&nbytes), sizeof nbytes);
+    }
+    const bool contiguous = a.components == 1 && a.comp[0] != nullptr && a.stride[0] == 1;
+    if (contiguous) {
+      b64.put(static_cast<const unsigned char*>(a.comp[0]), static_cast<std::size_t>(nbytes));
+    } else {
+      std::vector<unsigned char> buf(static_cast<std::size_t>(a.components) * sz * 4096);
+      for (index_t i0 = 0; i0 < a.tuples; i0 += 4096) {
+        const index_t i1 = std::min<index_t>(a.tuples, i0 + 4096);
+        unsigned char* d = buf.data();
+        for (index_t i = i0; i < i1; ++i) {
+          for (int c = 0; c < a.components; ++c, d += sz) a.copy_element(i, c, d);
+        }
+        b64.put(buf.data(), static_cast<std::size_t>(d - buf.data()));
+      }
+    }
+    b64.finish();
+    os << '\n';
+  }
+  os << indent << "</DataArray>\n";
+}
+
+inline void write_header(std::ostream& os, const char* type, const VtkOptions& opt) {
+  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"" << type << "\" version=\"1.0\" byte_order=\""
+     << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
+     << "\" header_type=\"" << (opt.header == VtkHeaderType::uint32 ? "UInt32" : "UInt64")
+     << "\">\n";
+}
+
+inline std::ofstream open_output(const std::filesystem::path& path) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  std::ofstream os(path, std::ios::binary | std::ios::trunc);
+  require(static_cast<bool>(os), "cannot open '", path.string(), "' for writing");
+  return os;
+}
+
+inline void close_output(std::ofstream& os, const std::filesystem::path& path) {
+  os.close();
+  require(static_cast<bool>(os), "failed writing '", path.string(), "'");
+}
+
+inline void write_arrays(std::ostream& os, const char* section,
+                         const std::vector<VtkArrayView>& arrays, const VtkOptions& opt) {
+  if (arrays.empty()) return;
+  os << "      <" << section;
+  // Mark the first scalar and vector so ParaView colours/glyphs by them by default.
+  for (const auto& a : arrays) {
+    if (a.components == 1) {
+      os << " Scalars=\"" << xml_escape(a.name) << '"';
+      break;
+    }
+  }
+  for (const auto& a : arrays) {
+    if (a.components == 3) {
+      os << " Vectors=\"" << xml_escape(a.name) << '"';
+      break;
+    }
+  }
+  os << ">\n";
+  for (const auto& a : arrays) write_data_array(os, a, opt, "        ");
+  os << "      </" << section << ">\n";
+}
+
+inline void check_unique(const std::vector<VtkArrayView>& arrays, const std::string& name) {
+  require(!name.empty(), "VTK array name is empty");
+  for (const auto& a : arrays) require(a.name != name, "VTK array '", name, "' added twice");
+}
+
+inline std::string num(double x) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+}  // namespace detail
+
+/// A uniform grid (VTK ImageData, `.vti`) with point and/or cell arrays.
+class ImageData {
+ public:
+  /// `n` = number of points per axis (Centering::point; origin = the first point) or number of
+  /// cells per axis (Centering::cell; origin = the lower corner of the first cell). An axis of
+  /// size 1 is a collapsed (flat) axis: {nx, ny, 1} is 2D data in either centering.
+  ImageData(Centering centering, std::array<index_t, 3> n,
+            std::array<double, 3> origin = {0.0, 0.0, 0.0},
+            std::array<double, 3> spacing = {1.0, 1.0, 1.0})
+      : centering_(centering), n_(n), origin_(origin), spacing_(spacing) {
+    for (int a = 0; a < 3; ++a) {
+      require(n[static_cast<std::size_t>(a)] >= 1, "VTK image size along axis ", a, " is ",
+              n[static_cast<std::size_t>(a)], ", must be >= 1");
+      require(spacing[static_cast<std::size_t>(a)] > 0.0, "VTK image spacing along axis ", a,
+              " is ", spacing[static_cast<std::size_t>(a)], ", must be > 0");
+    }
+  }
+
+  /// Extent in points: [0, n-1] per axis for point centering, [0, n] for cells (0 if flat).
+  [[nodiscard]] std::array<index_t, 3> point_dims() const {
+    std::array<index_t, 3> d{};
+    for (std::size_t a = 0; a < 3; ++a) {
+      d[a] = (centering_ == Centering::cell && n_[a] > 1) ? n_[a] + 1 : n_[a];
+    }
+    return d;
+  }
+  [[nodiscard]] index_t point_count() const {
+    const auto d = point_dims();
+    return d[0] * d[1] * d[2];
+  }
+  [[nodiscard]] index_t cell_count() const {
+    index_t c = 1;
+    const auto d = point_dims();
+    for (std::size_t a = 0; a < 3; ++a) c *= d[a] > 1 ? d[a] - 1 : 1;
+    return c;
+  }
+
+  /// A scalar on the grid's own centering (points or cells).
+  template <VtkScalar T>
+  ImageData& scalar(std::string name, const T* data) {
+    return centering_ == Centering::point ? point_scalar(std::move(name), data)
+                                          : cell_scalar(std::move(name), data);
+  }
+  /// A vector on the grid's own centering, interleaved with 2 or 3 components.
+  template <VtkScalar T>
+  ImageData& vector(std::string name, const T* data, int components) {
+    return centering_ == Centering::point ? point_vector(std::move(name), data, components)
+                                          : cell_vector(std::move(name), data, components);
+  }
+  /// A vector on the grid's own centering, one array per component (null = zero). Overloads
+  /// rather than a template so that a braced list {ux, uy, uz} works.
+  ImageData& vector(std::string name, std::array<const double*, 3> soa) {
+    return centering_ == Centering::point ? point_vector(std::move(name), soa)
+                                          : cell_vector(std::move(name), soa);
+  }
+  ImageData& vector(std::string name, std::array<const float*, 3> soa) {
+    return centering_ == Centering::point ? point_vector(std::move(name), soa)
+                                          : cell_vector(std::move(name), soa);
+  }
+  /// A general interleaved array with any number of components (e.g. a 3x3 tensor = 9).
+  template <VtkScalar T>
+  ImageData& array(std::string name, const T* data, int components) {
+    auto& dst = centering_ == Centering::point ? point_ : cell_;
+    const index_t n = centering_ == Centering::point ? point_count() : cell_count();
+    detail::check_unique(dst, name);
+    dst.push_back(detail::interleaved(std::move(name), data, components, components, n));
+    return *this;
+  }
+
+  template <VtkScalar T>
+  ImageData& point_scalar(std::string name, const T* data) {
+    detail::check_unique(point_, name);
+    point_.push_back(detail::interleaved(std::move(name), data, 1, 1, point_count()));
+    return *this;
+  }
+  template <VtkScalar T>
+  ImageData& point_vector(std::string name, const T* data, int components) {
+    detail::check_unique(point_, name);
+    point_.push_back(detail::interleaved(std::move(name), data, components, 3, point_count()));
+    return *this;
+  }
+  ImageData& point_vector(std::string name, std::array<const double*, 3> soa) {
+    return point_vector_soa(std::move(name), soa);
+  }
+  ImageData& point_vector(std::string name, std::array<const float*, 3> soa) {
+    return point_vector_soa(std::move(name), soa);
+  }
+  template <VtkScalar T>
+  ImageData& cell_scalar(std::string name, const T* data) {
+    detail::check_unique(cell_, name);
+    cell_.push_back(detail::interleaved(std::move(name), data, 1, 1, cell_count()));
+    return *this;
+  }
+  template <VtkScalar T>
+  ImageData& cell_vector(std::string name, const T* data, int components) {
+    detail::check_unique(cell_, name);
+    cell_.push_back(detail::interleaved(std::move(name), data, components, 3, cell_count()));
+    return *this;
+  }
+  ImageData& cell_vector(std::string name, std::array<const double*, 3> soa) {
+    return cell_vector_soa(std::move(name), soa);
+  }
+  ImageData& cell_vector(std::string name, std::array<const float*, 3> soa) {
+    return cell_vector_soa(std::move(name), soa);
+  }
+
+  /// Writes the `.vti` file (parent directories are created).
+  void write(const std::filesystem::path& path, const VtkOptions& opt = {}) const {
+    std::ofstream os = detail::open_output(path);
+    write(os, opt);
+    detail::close_output(os, path);
+  }
+  void write(std::ostream& os, const VtkOptions& opt = {}) const {
+    const auto d = point_dims();
+    std::string extent;
+    for (std::size_t a = 0; a < 3; ++a) {
+      extent += (a ? " 0 " : "0 ") + std::to_string(d[a] - 1);
+    }
+    detail::write_header(os, "ImageData", opt);
+    os << "  <ImageData WholeExtent=\"" << extent << "\" Origin=\"" << detail::num(origin_[0])
+       << ' ' << detail::num(origin_[1]) << ' ' << detail::num(origin_[2]) << "\" Spacing=\""
+       << detail::num(spacing_[0]) << ' ' << detail::num(spacing_[1]) << ' '
+       << detail::num(spacing_[2]) << "\">\n"
+       << "    <Piece Extent=\"" << extent << "\">\n";
+    detail::write_arrays(os, "PointData", point_, opt);
+    detail::write_arrays(os, "CellData", cell_, opt);
+    os << "    </Piece>\n  </ImageData>\n</VTKFile>\n";
+  }
+
+ private:
+  template <VtkScalar T>
+  ImageData& point_vector_soa(std::string name, const std::array<const T*, 3>& soa) {
+    detail::check_unique(point_, name);
+    point_.push_back(detail::soa3(std::move(name), soa, point_count()));
+    return *this;
+  }
+  template <VtkScalar T>
+  ImageData& cell_vector_soa(std::string name, const std::array<const T*, 3>& soa) {
+    detail::check_unique(cell_, name);
+    cell_.push_back(detail::soa3(std::move(name), soa, cell_count()));
+    return *this;
+  }
+
+  Centering centering_;
+  std::array<index_t, 3> n_;
+  std::array<double, 3> origin_;
+  std::array<double, 3> spacing_;
+  std::vector<detail::VtkArrayView> point_;
+  std::vector<detail::VtkArrayView> cell_;
+};
+
+/// Points with per-point arrays (VTK PolyData, `.vtp`): particles. Each point is also written as
+/// a vertex cell so that ParaView draws it in every representation.
+class PolyData {
+ public:
+  explicit PolyData(index_t n) : n_(n) {
+    require(n >= 0, "VTK poly data needs a point count >= 0, got ", n);
+  }
+
+  [[nodiscard]] index_t size() const noexcept { return n_; }
+
+  /// Positions, interleaved with `dim` = 2 or 3 coordinates per point (2D gets z = 0).
+  template <VtkScalar T>
+  requires std::is_floating_point_v<T> PolyData& points(const T* xyz, int dim) {
+    points_ = detail::interleaved("Points", xyz, dim, 3, n_);
+    has_points_ = true;
+    return *this;
+  }
+  /// Positions, one array per coordinate (a null pointer writes zeros, e.g. z in 2D).
+  PolyData& points(std::array<const double*, 3> soa) {
+    points_ = detail::soa3("Points", soa, n_);
+    has_points_ = true;
+    return *this;
+  }
+  PolyData& points(std::array<const float*, 3> soa) {
+    points_ = detail::soa3("Points", soa, n_);
+    has_points_ = true;
+    return *this;
+  }
+  /// Positions as an array of lbdem::Vec (Eigen fixed-size vectors).
+  template <Real T, int D>
+  PolyData& points(const Vec<T, D>* p) {
+    static_assert(D == 2 || D == 3, "particle positions must be 2D or 3D");
+    static_assert(sizeof(Vec<T, D>) == D * sizeof(T), "Vec must be densely packed to be viewed");
+    return points(n_ == 0 ? nullptr : p->data(), D);
+  }
+
+  template <VtkScalar T>
+  PolyData& scalar(std::string name, const T* data) {
+    detail::check_unique(arrays_, name);
+    arrays_.push_back(detail::interleaved(std::move(name), data, 1, 1, n_));
+    return *this;
+  }
+  template <VtkScalar T>
+  PolyData& vector(std::string name, const T* data, int components) {
+    detail::check_unique(arrays_, name);
+    arrays_.push_back(detail::interleaved(std::move(name), data, components, 3, n_));
+    return *this;
+  }
+  PolyData& vector(std::string name, std::array<const double*, 3> soa) {
+    return vector_soa(std::move(name), soa);
+  }
+  PolyData& vector(std::string name, std::array<const float*, 3> soa) {
+    return vector_soa(std::move(name), soa);
+  }
+  template <Real T, int D>
+  PolyData& vector(std::string name, const Vec<T, D>* v) {
+    static_assert(D == 2 || D == 3, "vectors must be 2D or 3D");
+    static_assert(sizeof(Vec<T, D>) == D * sizeof(T), "Vec must be densely packed to be viewed");
+    return vector(std::move(name), n_ == 0 ? nullptr : v->data(), D);
+  }
+  /// A general interleaved array (any number of components, e.g. a per-particle stress = 9).
+  template <VtkScalar T>
+  PolyData& array(std::string name, const T* data, int components) {
+    detail::check_unique(arrays_, name);
+    arrays_.push_back(detail::interleaved(std::move(name), data, components, components, n_));
+    return *this;
+  }
+
+  void write(const std::filesystem::path& path, const VtkOptions& opt = {}) const {
+    std::ofstream os = detail::open_output(path);
+    write(os, opt);
+    detail::close_output(os, path);
+  }
+  void write(std::ostream& os, const VtkOptions& opt = {}) const {
+    require(has_points_ || n_ == 0, "VTK poly data with ", n_, " points: call points() first");
+    detail::write_header(os, "PolyData", opt);
+    os << "  <PolyData>\n    <Piece NumberOfPoints=\"" << n_ << "\" NumberOfVerts=\"" << n_
+       << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n";
+    detail::write_arrays(os, "PointData", arrays_, opt);
+    os << "      <Points>\n";
+    if (has_points_) {
+      detail::write_data_array(os, points_, opt, "        ");
+    } else {  // no points: an empty, typed array keeps the file valid
+      detail::write_data_array(os, detail::interleaved<double>("Points", nullptr, 3, 3, 0), opt,
+                               "        ");
+    }
+    os << "      </Points>\n      <Verts>\n";
+    // Vertex cells: connectivity 0..n-1, offsets 1..n (one point per cell).
+    std::vector<std::int64_t> connectivity(static_cast<std::size_t>(n_));
+    std::vector<std::int64_t> offsets(static_cast<std::size_t>(n_));
+    for (index_t i = 0; i < n_; ++i) {
+      connectivity[static_cast<std::size_t>(i)] = i;
+      offsets[static_cast<std::size_t>(i)] = i + 1;
+    }
+    const auto conn = owned_view("connectivity", std::move(connectivity));
+    const auto offs = owned_view("offsets", std::move(offsets));
+    detail::write_data_array(os, conn, opt, "        ");
+    detail::write_data_array(os, offs, opt, "        ");
+    os << "      </Verts>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
+  }
+
+ private:
+  template <VtkScalar T>
+  PolyData& vector_soa(std::string name, const std::array<const T*, 3>& soa) {
+    detail::check_unique(arrays_, name);
+    arrays_.push_back(detail::soa3(std::move(name), soa, n_));
+    return *this;
+  }
+  static detail::VtkArrayView owned_view(std::string name, std::vector<std::int64_t> data) {
+    detail::VtkArrayView v;
+    v.owned = std::move(data);
+    v.name = std::move(name);
+    v.type = detail::VtkType::int64;
+    v.components = 1;
+    v.tuples = static_cast<index_t>(v.owned.size());
+    v.comp = {v.owned.empty() ? nullptr : v.owned.data()};
+    v.stride = {1};
+    return v;
+  }
+
+  index_t n_;
+  bool has_points_ = false;
+  detail::VtkArrayView points_;
+  std::vector<detail::VtkArrayView> arrays_;
+};
+
+/// A `.pvd` collection: a time series of dataset files for ParaView. The file is rewritten on
+/// every add(), so it is complete even if the run stops early.
+class PvdWriter {
+ public:
+  explicit PvdWriter(std::filesystem::path pvd) : path_(std::move(pvd)) {
+    require(!path_.empty(), "PVD path is empty");
+    write();
+  }
+
+  /// Adds `file` (the path it was written to, absolute or relative to the working directory)
+  /// at physical time `time`; it is stored relative to the .pvd's folder. `part` distinguishes
+  /// several datasets of one time step.
+  void add(double time, const std::filesystem::path& file, int part = 0) {
+    require(std::isfinite(time), "PVD time must be finite, got ", time);
+    const auto dir = std::filesystem::absolute(path_).parent_path();
+    const auto rel = std::filesystem::absolute(file).lexically_normal().lexically_relative(dir);
+    entries_.push_back({time, part, rel.empty() ? file.generic_string() : rel.generic_string()});
+    write();
+  }
+  [[nodiscard]] std::size_t size() const noexcept { return entries_.size(); }
+  [[nodiscard]] const std::filesystem::path& path() const noexcept { return path_; }
+
+ private:
+  struct Entry {
+    double time;
+    int part;
+    std::string file;
+  };
+  void write() const {
+    std::ofstream os = detail::open_output(path_);
+    os << "<?xml version=\"1.0\"?>\n"
+          "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\""
+       << (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian")
+       << "\">\n  <Collection>\n";
+    for (const Entry& e : entries_) {
+      os << "    <DataSet timestep=\"" << detail::num(e.time) << "\" group=\"\" part=\"" << e.part
+         << "\" file=\"" << detail::xml_escape(e.file) << "\"/>\n";
+    }
+    os << "  </Collection>\n</VTKFile>\n";
+    detail::close_output(os, path_);
+  }
+
+  std::filesystem::path path_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace lbdem::io

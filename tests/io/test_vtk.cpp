@@ -1,0 +1,293 @@
+#include "lbdem/io/vtk.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "lbdem/io/vtk_reader.hpp"
+#include "test_helpers.hpp"
+
+namespace {
+
+using lbdem::index_t;
+using lbdem::InputError;
+using lbdem::io::Centering;
+using lbdem::io::ImageData;
+using lbdem::io::PolyData;
+using lbdem::io::PvdWriter;
+using lbdem::io::read_vtk;
+using lbdem::io::VtkFormat;
+using lbdem::io::VtkHeaderType;
+using lbdem::io::VtkOptions;
+
+const std::vector<VtkOptions> all_formats = {{VtkFormat::ascii, VtkHeaderType::uint64},
+                                             {VtkFormat::binary, VtkHeaderType::uint64},
+                                             {VtkFormat::binary, VtkHeaderType::uint32}};
+
+std::string name_of(const VtkOptions& o) {
+  return o.format == VtkFormat::ascii ? "ascii"
+                                      : (o.header == VtkHeaderType::uint32 ? "bin32" : "bin64");
+}
+
+TEST(Base64, Rfc4648Vectors) {
+  for (const auto& [in, out] :
+       std::vector<std::pair<std::string, std::string>>{{"", ""},
+                                                        {"f", "Zg=="},
+                                                        {"fo", "Zm8="},
+                                                        {"foo", "Zm9v"},
+                                                        {"foob", "Zm9vYg=="},
+                                                        {"fooba", "Zm9vYmE="},
+                                                        {"foobar", "Zm9vYmFy"}}) {
+    std::ostringstream os;
+    lbdem::io::detail::Base64Stream b(os);
+    b.put(reinterpret_cast<const unsigned char*>(in.data()), in.size());
+    b.finish();
+    EXPECT_EQ(os.str(), out);
+    const auto back = lbdem::io::detail::base64_decode(out);
+    EXPECT_EQ(std::string(back.begin(), back.end()), in);
+  }
+}
+
+TEST(ImageData, PointDataRoundTripsInEveryFormat) {
+  // 4 x 3 x 2 points, x fastest; density double, velocity float as separate components.
+  const index_t nx = 4, ny = 3, nz = 2, n = nx * ny * nz;
+  std::vector<double> rho(n);
+  std::vector<float> ux(n), uy(n), uz(n);
+  std::vector<std::int32_t> flag(n);
+  for (index_t i = 0; i < n; ++i) {
+    rho[i] = 1.0 + 1e-3 * static_cast<double>(i) / 3.0;  // not representable in short decimals
+    ux[i] = 0.1F * static_cast<float>(i);
+    uy[i] = -0.5F * static_cast<float>(i % nx);
+    uz[i] = static_cast<float>(i / (nx * ny));
+    flag[i] = static_cast<std::int32_t>(i % 3) - 1;
+  }
+  const auto dir = lbdem_io_test::scratch_dir();
+  for (const auto& opt : all_formats) {
+    const auto path = dir / ("grid_" + name_of(opt) + ".vti");
+    ImageData img(Centering::point, {nx, ny, nz}, {0.5, -1.0, 2.0}, {0.1, 0.1, 0.25});
+    img.scalar("density", rho.data())
+        .vector("velocity", {ux.data(), uy.data(), uz.data()})
+        .point_scalar("flag", flag.data());
+    img.write(path, opt);
+
+    const auto f = read_vtk(path);
+    EXPECT_EQ(f.type(), "ImageData");
+    EXPECT_EQ(f.root.attribute("version"), "1.0");
+    EXPECT_EQ(f.dataset().attribute("WholeExtent"), "0 3 0 2 0 1");
+    EXPECT_EQ(f.piece().attribute("Extent"), "0 3 0 2 0 1");
+    EXPECT_EQ(f.dataset().attribute("Origin"), "0.5 -1 2");
+    EXPECT_EQ(f.dataset().attribute("Spacing"), "0.1 0.1 0.25");
+    EXPECT_EQ(f.piece().child("PointData").attribute("Scalars"), "density");
+    EXPECT_EQ(f.piece().child("PointData").attribute("Vectors"), "velocity");
+    EXPECT_FALSE(f.piece().has_child("CellData"));
+
+    const auto& d = f.array("PointData", "density");
+    EXPECT_EQ(d.type, "Float64");
+    ASSERT_EQ(d.values.size(), static_cast<std::size_t>(n));
+    for (index_t i = 0; i < n; ++i) EXPECT_EQ(d.values[i], rho[i]) << name_of(opt) << " " << i;
+
+    const auto& v = f.array("PointData", "velocity");
+    EXPECT_EQ(v.type, "Float32");
+    ASSERT_EQ(v.components, 3);
+    ASSERT_EQ(v.tuples(), static_cast<std::size_t>(n));
+    for (index_t i = 0; i < n; ++i) {
+      EXPECT_EQ(v.values[3 * i + 0], static_cast<double>(ux[i]));
+      EXPECT_EQ(v.values[3 * i + 1], static_cast<double>(uy[i]));
+      EXPECT_EQ(v.values[3 * i + 2], static_cast<double>(uz[i]));
+    }
+    const auto& fl = f.array("PointData", "flag");
+    EXPECT_EQ(fl.type, "Int32");
+    for (index_t i = 0; i < n; ++i) EXPECT_EQ(fl.values[i], flag[i]);
+  }
+}
+
+TEST(ImageData, TwoDimensionalCellDataIsFlatWithPaddedVectors) {
+  // 3 x 2 cells in 2D: points 4 x 3 x 1, extent "0 3 0 2 0 0", 6 cells.
+  const index_t nx = 3, ny = 2;
+  std::vector<double> p = {1, 2, 3, 4, 5, 6};
+  std::vector<double> u2 = {1, 10, 2, 20, 3, 30, 4, 40, 5, 50, 6, 60};  // interleaved (ux, uy)
+  std::vector<float> stress(9 * 6);
+  for (std::size_t k = 0; k < stress.size(); ++k) stress[k] = static_cast<float>(k) * 0.5F;
+  ImageData img(Centering::cell, {nx, ny, 1}, {0, 0, 0}, {2e-4, 2e-4, 2e-4});
+  EXPECT_EQ(img.cell_count(), 6);
+  EXPECT_EQ(img.point_count(), 12);
+  img.scalar("pressure", p.data())
+      .vector("velocity", u2.data(), 2)
+      .array("stress", stress.data(), 9);
+  const auto dir = lbdem_io_test::scratch_dir();
+  for (const auto& opt : all_formats) {
+    const auto path = dir / ("cells_" + name_of(opt) + ".vti");
+    img.write(path, opt);
+    const auto f = read_vtk(path);
+    EXPECT_EQ(f.dataset().attribute("WholeExtent"), "0 3 0 2 0 0");
+    EXPECT_EQ(f.dataset().attribute("Spacing"), "2e-04 2e-04 2e-04");
+    EXPECT_FALSE(f.piece().has_child("PointData"));
+    EXPECT_EQ(f.array("CellData", "pressure").values, p);
+    const auto& v = f.array("CellData", "velocity");
+    ASSERT_EQ(v.components, 3);
+    for (std::size_t i = 0; i < 6; ++i) {
+      EXPECT_EQ(v.values[3 * i], u2[2 * i]);
+      EXPECT_EQ(v.values[3 * i + 1], u2[2 * i + 1]);
+      EXPECT_EQ(v.values[3 * i + 2], 0.0);
+    }
+    const auto& s = f.array("CellData", "stress");
+    EXPECT_EQ(s.components, 9);
+    ASSERT_EQ(s.values.size(), stress.size());
+    for (std::size_t k = 0; k < stress.size(); ++k) EXPECT_EQ(s.values[k], stress[k]);
+  }
+}
+
+TEST(ImageData, ThreeDimensionalCellExtentAndMixedCentering) {
+  ImageData img(Centering::cell, {2, 3, 4});
+  EXPECT_EQ(img.cell_count(), 24);
+  EXPECT_EQ(img.point_count(), 3 * 4 * 5);
+  std::vector<double> c(24, 1.0), pt(60, 2.0);
+  img.scalar("c", c.data()).point_scalar("pt", pt.data());
+  std::ostringstream os;
+  img.write(os, {VtkFormat::ascii});
+  const auto f = lbdem::io::parse_vtk(os.str());
+  EXPECT_EQ(f.dataset().attribute("WholeExtent"), "0 2 0 3 0 4");
+  EXPECT_EQ(f.array("CellData", "c").values.size(), 24U);
+  EXPECT_EQ(f.array("PointData", "pt").values.size(), 60U);
+}
+
+TEST(ImageData, BadInputIsRejected) {
+  std::vector<double> a(8);
+  EXPECT_THROW(ImageData(Centering::point, {0, 2, 2}), InputError);
+  try {
+    ImageData(Centering::point, {2, 2, 2}, {0, 0, 0}, {1, -1, 1});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "lbdem: VTK image spacing along axis 1 is -1, must be > 0");
+  }
+  ImageData img(Centering::point, {2, 2, 2});
+  img.scalar("a", a.data());
+  try {
+    img.scalar("a", a.data());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "lbdem: VTK array 'a' added twice");
+  }
+  EXPECT_THROW(img.scalar("b", static_cast<const double*>(nullptr)), InputError);
+  EXPECT_THROW(img.vector("v", a.data(), 4), InputError);
+  EXPECT_THROW(img.vector("w", {static_cast<const double*>(nullptr), nullptr, nullptr}),
+               InputError);
+}
+
+TEST(PolyData, ParticlesWithArraysAndVertexCells) {
+  const index_t n = 5;
+  std::vector<double> x(n), y(n), z(n), r(n);
+  std::vector<lbdem::Vec<double, 3>> v(n);
+  std::vector<float> omega(3 * n);
+  std::vector<index_t> id(n);
+  for (index_t i = 0; i < n; ++i) {
+    x[i] = 0.01 * static_cast<double>(i);
+    y[i] = -0.02 * static_cast<double>(i);
+    z[i] = 1.0 / (1.0 + static_cast<double>(i));
+    r[i] = 1.5e-3 + 1e-6 * static_cast<double>(i);
+    v[i] = {static_cast<double>(i), 2.0 * static_cast<double>(i), -1.0};
+    omega[3 * i] = 0.25F * static_cast<float>(i);
+    id[i] = 1000 + i;
+  }
+  const auto dir = lbdem_io_test::scratch_dir();
+  for (const auto& opt : all_formats) {
+    const auto path = dir / ("p_" + name_of(opt) + ".vtp");
+    PolyData pd(n);
+    pd.points({x.data(), y.data(), z.data()})
+        .scalar("radius", r.data())
+        .vector("velocity", v.data())
+        .vector("omega", omega.data(), 3)
+        .scalar("id", id.data());
+    pd.write(path, opt);
+    const auto f = read_vtk(path);
+    EXPECT_EQ(f.type(), "PolyData");
+    EXPECT_EQ(f.piece().attribute("NumberOfPoints"), "5");
+    EXPECT_EQ(f.piece().attribute("NumberOfVerts"), "5");
+    const auto& pts = f.array("Points", "Points");
+    ASSERT_EQ(pts.components, 3);
+    for (index_t i = 0; i < n; ++i) {
+      EXPECT_EQ(pts.values[3 * i], x[i]);
+      EXPECT_EQ(pts.values[3 * i + 1], y[i]);
+      EXPECT_EQ(pts.values[3 * i + 2], z[i]);
+      EXPECT_EQ(f.array("PointData", "radius").values[i], r[i]);
+      EXPECT_EQ(f.array("PointData", "velocity").values[3 * i + 1], v[i].y());
+      EXPECT_EQ(f.array("PointData", "omega").values[3 * i], omega[3 * i]);
+      EXPECT_EQ(f.array("PointData", "id").values[i], static_cast<double>(id[i]));
+      EXPECT_EQ(f.array("Verts", "connectivity").values[i], static_cast<double>(i));
+      EXPECT_EQ(f.array("Verts", "offsets").values[i], static_cast<double>(i + 1));
+    }
+    EXPECT_EQ(f.array("PointData", "id").type, "Int64");
+  }
+}
+
+TEST(PolyData, TwoDimensionalPointsGetZeroZ) {
+  std::vector<lbdem::Vec<float, 2>> p = {{1.0F, 2.0F}, {3.0F, 4.0F}};
+  PolyData pd(2);
+  pd.points(p.data()).vector("u", p.data());
+  std::ostringstream os;
+  pd.write(os, {VtkFormat::binary});
+  const auto f = lbdem::io::parse_vtk(os.str());
+  EXPECT_EQ(f.array("Points", "Points").values, (std::vector<double>{1, 2, 0, 3, 4, 0}));
+  EXPECT_EQ(f.array("Points", "Points").type, "Float32");
+  EXPECT_EQ(f.array("PointData", "u").values, (std::vector<double>{1, 2, 0, 3, 4, 0}));
+}
+
+TEST(PolyData, EmptyAndMissingPoints) {
+  PolyData empty(0);
+  std::ostringstream os;
+  empty.write(os, {VtkFormat::binary});
+  const auto f = lbdem::io::parse_vtk(os.str());
+  EXPECT_EQ(f.array("Points", "Points").values.size(), 0U);
+  PolyData nopoints(3);
+  try {
+    nopoints.write(os);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "lbdem: VTK poly data with 3 points: call points() first");
+  }
+  EXPECT_THROW(PolyData(-1), InputError);
+}
+
+TEST(PvdWriter, RewritesTheCollectionOnEveryAdd) {
+  const auto dir = lbdem_io_test::scratch_dir();
+  PvdWriter pvd(dir / "fluid.pvd");
+  EXPECT_TRUE(std::filesystem::exists(dir / "fluid.pvd"));  // valid (empty) from the start
+  pvd.add(0.0, dir / "fluid_000000.vti");
+  auto f = read_vtk(dir / "fluid.pvd");
+  EXPECT_EQ(f.type(), "Collection");
+  EXPECT_EQ(f.root.child("Collection").children.size(), 1U);
+  pvd.add(1.25e-3, dir / "vti" / "fluid_000100.vti", 1);
+  f = read_vtk(dir / "fluid.pvd");
+  const auto& c = f.root.child("Collection").children;
+  ASSERT_EQ(c.size(), 2U);
+  EXPECT_EQ(c[0].attribute("timestep"), "0");
+  EXPECT_EQ(c[0].attribute("file"), "fluid_000000.vti");  // relative to the .pvd's folder
+  EXPECT_EQ(c[1].attribute("timestep"), "0.00125");
+  EXPECT_EQ(c[1].attribute("file"), "vti/fluid_000100.vti");
+  EXPECT_EQ(c[1].attribute("part"), "1");
+  EXPECT_THROW(pvd.add(std::nan(""), "x.vti"), InputError);
+}
+
+// Files written by VTK 9.1's own vtkXMLImageDataWriter (binary, uncompressed; Debian
+// python3-vtk9): our reader must agree with VTK's layout, UInt64 and UInt32 headers alike.
+TEST(VtkReader, ReadsFilesWrittenByVtkItself) {
+  for (const char* name : {"io_vtk9_written_u64.vti", "io_vtk9_written_u32.vti"}) {
+    const auto f = read_vtk(std::filesystem::path(LBDEM_TEST_DATA_DIR) / name);
+    EXPECT_EQ(f.dataset().attribute("WholeExtent"), "0 2 0 1 0 0");
+    const auto& rho = f.array("PointData", "rho");
+    ASSERT_EQ(rho.values.size(), 6U) << name;
+    for (std::size_t i = 0; i < 6; ++i)
+      EXPECT_EQ(rho.values[i], 1.0 / (3.0 + static_cast<double>(i)));
+  }
+}
+
+TEST(VtkReader, RejectsMalformedFiles) {
+  EXPECT_THROW((void)lbdem::io::parse_vtk("<VTKFile><ImageData></VTKFile>"), InputError);
+  EXPECT_THROW((void)lbdem::io::parse_vtk("<Other/>"), InputError);
+  EXPECT_THROW((void)read_vtk("/nonexistent/x.vti"), InputError);
+}
+
+}  // namespace
