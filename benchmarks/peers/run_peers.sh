@@ -1,0 +1,177 @@
+#!/usr/bin/env bash
+# Runs the peer codes (LIGGGHTS, LAMMPS, Palabos) on the shared benchmark inputs and, in the same
+# job, any of our own Google Benchmark binaries, then prints one table of throughputs.
+# This machine's speed drifts by ~2x between runs: compare only figures from the same job.
+#
+# usage: benchmarks/peers/run_peers.sh [PEER_INPUTS_DIR] [OUR_BENCHMARK_BINARY [ARGS...] ...]
+#   PEER_INPUTS_DIR  default: ../shared/peer-inputs relative to the repository root. It is only
+#                    read: inputs run from there, Palabos is compiled from there into BUILD_DIR.
+#   OUR_BENCHMARK_BINARY  each further argument that is an executable is run with
+#                    --benchmark_format=json; arguments after it that start with --benchmark_
+#                    are passed to it. Every user counter of every benchmark is listed.
+# environment:
+#   REPS=3           repetitions of each peer run (the table shows the median, min and max)
+#   NSTEPS=2000 NWARM=500   DEM steps timed / warm-up steps (LIGGGHTS, LAMMPS)
+#   PLB_N=128 PLB_STEPS=100 Palabos box size and steps
+#   RANKS="1 2"      MPI rank counts
+#   PLB_FLOAT=0      1: also build and run Palabos in float
+#   BUILD_DIR=<repo>/build/peers   where plb_bench is built and the peers run (logs land here)
+#   SKIP_INSTALL=0   1: do not apt-get install missing packages
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+repo="$(cd "$here/../.." && pwd)"
+inputs="$repo/../shared/peer-inputs"
+if [[ $# -gt 0 && -d "$1" ]]; then
+  inputs="$1"
+  shift
+fi
+inputs="$(cd "$inputs" && pwd)" || { echo "error: peer inputs folder not found: $inputs" >&2; exit 2; }
+for f in liggghts_settle_hooke.in lammps_settle_hertz.in palabos_bench.cpp; do
+  [[ -f "$inputs/$f" ]] || { echo "error: $inputs/$f is missing" >&2; exit 2; }
+done
+
+REPS="${REPS:-3}"
+NSTEPS="${NSTEPS:-2000}"
+NWARM="${NWARM:-500}"
+PLB_N="${PLB_N:-128}"
+PLB_STEPS="${PLB_STEPS:-100}"
+RANKS="${RANKS:-1 2}"
+PLB_FLOAT="${PLB_FLOAT:-0}"
+BUILD_DIR="${BUILD_DIR:-$repo/build/peers}"
+SKIP_INSTALL="${SKIP_INSTALL:-0}"
+mkdir -p "$BUILD_DIR"
+BUILD_DIR="$(cd "$BUILD_DIR" && pwd)"
+
+# --- packages: install only what is missing -----------------------------------------------------
+packages=(liggghts lammps libplb-dev libtinyxml-dev openmpi-bin libopenmpi-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if [[ ${#missing[@]} -gt 0 ]]; then
+  if [[ "$SKIP_INSTALL" == 1 ]]; then
+    echo "error: missing packages: ${missing[*]} (SKIP_INSTALL=1)" >&2
+    exit 2
+  fi
+  sudo=""
+  [[ $(id -u) -ne 0 ]] && sudo="sudo"
+  echo "installing: ${missing[*]}" >&2
+  $sudo apt-get update -qq >&2 || true
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y "${missing[@]}" >&2
+fi
+
+# OpenMPI refuses to run as root without these; one thread per rank for every peer.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+mpirun_np() { mpirun --bind-to core -np "$@"; }
+
+# --- build Palabos' probe (from the inputs folder, into BUILD_DIR) -------------------------------
+build_plb() {  # $1 = real type, $2 = output
+  if [[ ! -x "$2" || "$inputs/palabos_bench.cpp" -nt "$2" ]]; then
+    echo "building $2 ($1)" >&2
+    mpicxx -O3 -march=native -DPLB_MPI_PARALLEL -DPLB_USE_POSIX -DPLB_BENCH_REAL="$1" \
+      -I/usr/include/palabos -I/usr/include/eigen3 -Wno-deprecated-declarations \
+      "$inputs/palabos_bench.cpp" -lplb -ltinyxml -o "$2"
+  fi
+}
+build_plb double "$BUILD_DIR/plb_bench"
+[[ "$PLB_FLOAT" == 1 ]] && build_plb float "$BUILD_DIR/plb_bench_float"
+
+# --- run ------------------------------------------------------------------------------------------
+results="$BUILD_DIR/peers.csv"
+echo "code,case,ranks,rep,value,unit,seconds" >"$results"
+run_dir="$BUILD_DIR/run"
+mkdir -p "$run_dir"
+
+machine() {
+  echo "machine: $(lscpu | sed -n 's/^Model name:[[:space:]]*//p') | $(getconf _NPROCESSORS_ONLN) cores | $(uname -r)"
+  echo "load at start: $(uptime | sed 's/.*load average: //')"
+}
+machine
+
+# LIGGGHTS/LAMMPS print "Loop time of T on P procs for N steps with M atoms" per run; the last one
+# is the timed run.
+dem_run() {  # $1 code, $2 binary, $3 input, $4 ranks, $5 rep
+  local log="$run_dir/$1_np$4_rep$5.log"
+  (cd "$run_dir" && mpirun_np "$4" "$2" -in "$inputs/$3" -var nsteps "$NSTEPS" -var nwarm "$NWARM" \
+    -log none >"$log" 2>&1) || { echo "error: $1 failed, see $log" >&2; tail -5 "$log" >&2; exit 1; }
+  local line
+  line="$(grep "^Loop time of" "$log" | tail -1)"
+  [[ -n "$line" ]] || { echo "error: no timing in $log" >&2; exit 1; }
+  # Loop time of 1.234 on 2 procs for 2000 steps with 24000 atoms
+  read -r t steps atoms < <(awk '{print $4, $9, $12}' <<<"$line")
+  awk -v c="$1" -v r="$4" -v k="$5" -v t="$t" -v s="$steps" -v a="$atoms" \
+    'BEGIN { printf "%s,settle %d spheres,%d,%d,%.6g,particle-steps/s,%.6g\n", c, a, r, k, a*s/t, t }' \
+    >>"$results"
+}
+
+plb_run() {  # $1 binary, $2 label, $3 ranks, $4 rep
+  local log="$run_dir/$2_np$3_rep$4.log"
+  (cd "$run_dir" && mpirun_np "$3" "$1" 3d "$PLB_N" "$PLB_STEPS" periodic >"$log" 2>&1) ||
+    { echo "error: $2 failed, see $log" >&2; tail -5 "$log" >&2; exit 1; }
+  local line
+  line="$(grep "^RESULT" "$log" | tail -1)"
+  [[ -n "$line" ]] || { echo "error: no RESULT in $log" >&2; exit 1; }
+  local mlups seconds real
+  mlups="$(sed -n 's/.* mlups=\([^ ]*\).*/\1/p' <<<"$line")"
+  seconds="$(sed -n 's/.* seconds=\([^ ]*\).*/\1/p' <<<"$line")"
+  real="$(sed -n 's/.* real=\([^ ]*\).*/\1/p' <<<"$line")"
+  echo "$2,D3Q19 BGK $real ${PLB_N}^3 periodic,$3,$4,$mlups,MLUPS,$seconds" >>"$results"
+}
+
+for rep in $(seq 1 "$REPS"); do
+  for np in $RANKS; do
+    echo "rep $rep/$REPS, $np rank(s): LIGGGHTS, LAMMPS, Palabos" >&2
+    dem_run LIGGGHTS liggghts liggghts_settle_hooke.in "$np" "$rep"
+    dem_run LAMMPS lmp lammps_settle_hertz.in "$np" "$rep"
+    plb_run "$BUILD_DIR/plb_bench" Palabos "$np" "$rep"
+    [[ "$PLB_FLOAT" == 1 ]] && plb_run "$BUILD_DIR/plb_bench_float" Palabos-float "$np" "$rep"
+  done
+done
+
+# --- our own benchmarks, in the same job ---------------------------------------------------------
+ours_json=()
+while [[ $# -gt 0 ]]; do
+  bin="$1"
+  shift
+  extra=()
+  while [[ $# -gt 0 && "$1" == --benchmark_* ]]; do
+    extra+=("$1")
+    shift
+  done
+  [[ -x "$bin" ]] || { echo "error: not an executable: $bin" >&2; exit 2; }
+  out="$run_dir/ours_$(basename "$bin").json"
+  echo "running $bin ${extra[*]:-}" >&2
+  "$bin" --benchmark_format=json --benchmark_out="$out" --benchmark_out_format=json \
+    "${extra[@]}" >/dev/null
+  ours_json+=("$out")
+done
+
+echo "load at end:   $(uptime | sed 's/.*load average: //')"
+python3 - "$results" "${ours_json[@]}" <<'EOF'
+import csv, json, statistics, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+groups = {}
+for r in rows:
+    groups.setdefault((r["code"], r["case"], r["ranks"], r["unit"]), []).append(float(r["value"]))
+print()
+print(f"| {'code':<14} | {'case':<30} | ranks | {'median':>10} | {'min':>10} | {'max':>10} | unit | runs |")
+print(f"|{'-'*16}|{'-'*32}|-------|{'-'*12}|{'-'*12}|{'-'*12}|------|------|")
+fmt = lambda v: f"{v:.4g}" if v < 1e5 else f"{v:.3e}"
+for (code, case, ranks, unit), vals in groups.items():
+    print(f"| {code:<14} | {case:<30} | {ranks:>5} | {fmt(statistics.median(vals)):>10} | "
+          f"{fmt(min(vals)):>10} | {fmt(max(vals)):>10} | {unit} | {len(vals):>4} |")
+skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "threads",
+        "iterations", "real_time", "cpu_time", "time_unit", "family_index",
+        "per_family_instance_index", "aggregate_name", "aggregate_unit", "label", "error_occurred",
+        "error_message"}
+for path in sys.argv[2:]:
+    data = json.load(open(path))
+    print(f"\nours: {path.rsplit('/', 1)[-1][5:-5]}")
+    for b in data.get("benchmarks", []):
+        counters = {k: v for k, v in b.items() if k not in skip and isinstance(v, (int, float))}
+        text = "  ".join(f"{k}={fmt(v)}" for k, v in counters.items())
+        print(f"  {b['name']:<50} {text}")
+EOF
+echo
+echo "raw results: $results; logs: $run_dir"
