@@ -79,7 +79,7 @@ build_plb double "$BUILD_DIR/plb_bench"
 
 # --- run ------------------------------------------------------------------------------------------
 results="$BUILD_DIR/peers.csv"
-echo "code,case,ranks,rep,value,unit,seconds" >"$results"
+echo "code,case,ranks,rep,value,unit,seconds,others_load" >"$results"
 run_dir="$BUILD_DIR/run"
 mkdir -p "$run_dir"
 
@@ -89,26 +89,46 @@ machine() {
 }
 machine
 
+# How busy the rest of the machine was during a run: the CPU time all processes used (from
+# /proc/stat) minus the CPU time of our own children (bash `times`), as a fraction of all cores
+# over the run's wall time. 0 = we had the machine to ourselves, 0.5 = others used one core of 2.
+clk_tck="$(getconf CLK_TCK)"
+snap() {  # sets busy/total jiffies of the machine and our children's CPU seconds
+  read -r snap_busy snap_total < <(awk '/^cpu /{print $2+$3+$4+$7+$8+$9, $2+$3+$4+$5+$6+$7+$8+$9}' /proc/stat)
+  times >"$run_dir/.times"
+  snap_ours="$(tail -1 "$run_dir/.times" | awk '{split($1,a,/[ms]/); split($2,b,/[ms]/); print a[1]*60+a[2]+b[1]*60+b[2]}')"
+}
+load_begin() { snap; b0=$snap_busy; t0=$snap_total; o0=$snap_ours; }
+load_end() {  # sets $others (not in $(...): a subshell does not see our children's times)
+  snap
+  others="$(awk -v b="$((snap_busy - b0))" -v t="$((snap_total - t0))" -v o0="$o0" -v o1="$snap_ours" -v hz="$clk_tck" \
+    'BEGIN { f = t > 0 ? (b - (o1 - o0) * hz) / t : 0; if (f < 0) f = 0; printf "%.2f", f }')"
+}
+
 # LIGGGHTS/LAMMPS print "Loop time of T on P procs for N steps with M atoms" per run; the last one
 # is the timed run.
 dem_run() {  # $1 code, $2 binary, $3 input, $4 ranks, $5 rep
-  local log="$run_dir/$1_np$4_rep$5.log"
+  local log="$run_dir/$1_np$4_rep$5.log" others
+  load_begin
   (cd "$run_dir" && mpirun_np "$4" "$2" -in "$inputs/$3" -var nsteps "$NSTEPS" -var nwarm "$NWARM" \
     -log none >"$log" 2>&1) || { echo "error: $1 failed, see $log" >&2; tail -5 "$log" >&2; exit 1; }
+  load_end
   local line
   line="$(grep "^Loop time of" "$log" | tail -1)"
   [[ -n "$line" ]] || { echo "error: no timing in $log" >&2; exit 1; }
   # Loop time of 1.234 on 2 procs for 2000 steps with 24000 atoms
   read -r t steps atoms < <(awk '{print $4, $9, $12}' <<<"$line")
-  awk -v c="$1" -v r="$4" -v k="$5" -v t="$t" -v s="$steps" -v a="$atoms" \
-    'BEGIN { printf "%s,settle %d spheres,%d,%d,%.6g,particle-steps/s,%.6g\n", c, a, r, k, a*s/t, t }' \
+  awk -v c="$1" -v r="$4" -v k="$5" -v t="$t" -v s="$steps" -v a="$atoms" -v o="$others" \
+    'BEGIN { printf "%s,settle %d spheres,%d,%d,%.6g,particle-steps/s,%.6g,%s\n", c, a, r, k, a*s/t, t, o }' \
     >>"$results"
 }
 
 plb_run() {  # $1 binary, $2 label, $3 ranks, $4 rep
-  local log="$run_dir/$2_np$3_rep$4.log"
+  local log="$run_dir/$2_np$3_rep$4.log" others
+  load_begin
   (cd "$run_dir" && mpirun_np "$3" "$1" 3d "$PLB_N" "$PLB_STEPS" periodic >"$log" 2>&1) ||
     { echo "error: $2 failed, see $log" >&2; tail -5 "$log" >&2; exit 1; }
+  load_end
   local line
   line="$(grep "^RESULT" "$log" | tail -1)"
   [[ -n "$line" ]] || { echo "error: no RESULT in $log" >&2; exit 1; }
@@ -116,7 +136,7 @@ plb_run() {  # $1 binary, $2 label, $3 ranks, $4 rep
   mlups="$(sed -n 's/.* mlups=\([^ ]*\).*/\1/p' <<<"$line")"
   seconds="$(sed -n 's/.* seconds=\([^ ]*\).*/\1/p' <<<"$line")"
   real="$(sed -n 's/.* real=\([^ ]*\).*/\1/p' <<<"$line")"
-  echo "$2,D3Q19 BGK $real ${PLB_N}^3 periodic,$3,$4,$mlups,MLUPS,$seconds" >>"$results"
+  echo "$2,D3Q19 BGK $real ${PLB_N}^3 periodic,$3,$4,$mlups,MLUPS,$seconds,$others" >>"$results"
 }
 
 for rep in $(seq 1 "$REPS"); do
@@ -153,14 +173,22 @@ import csv, json, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 groups = {}
 for r in rows:
-    groups.setdefault((r["code"], r["case"], r["ranks"], r["unit"]), []).append(float(r["value"]))
+    key = (r["code"], r["case"], r["ranks"], r["unit"])
+    groups.setdefault(key, []).append((float(r["value"]), float(r["others_load"])))
 print()
-print(f"| {'code':<14} | {'case':<30} | ranks | {'median':>10} | {'min':>10} | {'max':>10} | unit | runs |")
-print(f"|{'-'*16}|{'-'*32}|-------|{'-'*12}|{'-'*12}|{'-'*12}|------|------|")
+print("others = share of the machine's CPU used by other processes during the run "
+      "(0 = quiet, 0.5 = one core of 2); best = the run with the least interference")
+print(f"| {'code':<14} | {'case':<32} | ranks | {'median':>10} | {'min':>10} | {'max':>10} | "
+      f"{'best':>10} | others | unit | runs |")
+print(f"|{'-'*16}|{'-'*34}|-------|{'-'*12}|{'-'*12}|{'-'*12}|{'-'*12}|--------|------|------|")
 fmt = lambda v: f"{v:.4g}" if v < 1e5 else f"{v:.3e}"
-for (code, case, ranks, unit), vals in groups.items():
-    print(f"| {code:<14} | {case:<30} | {ranks:>5} | {fmt(statistics.median(vals)):>10} | "
-          f"{fmt(min(vals)):>10} | {fmt(max(vals)):>10} | {unit} | {len(vals):>4} |")
+for (code, case, ranks, unit), runs in groups.items():
+    vals = [v for v, _ in runs]
+    best = min(runs, key=lambda r: r[1])
+    others = "/".join(f"{o:.2f}" for _, o in runs)
+    print(f"| {code:<14} | {case:<32} | {ranks:>5} | {fmt(statistics.median(vals)):>10} | "
+          f"{fmt(min(vals)):>10} | {fmt(max(vals)):>10} | {fmt(best[0]):>10} | {others} | {unit} | "
+          f"{len(vals):>4} |")
 skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "threads",
         "iterations", "real_time", "cpu_time", "time_unit", "family_index",
         "per_family_instance_index", "aggregate_name", "aggregate_unit", "label", "error_occurred",
