@@ -30,6 +30,7 @@ struct Flags {
   int n = 64;
   long steps = 1000;
   std::size_t threads = 2;
+  unsigned seed = 7;
   bool vtk = false;
   std::string out = "out";
   std::string collision = "bgk";
@@ -41,6 +42,7 @@ struct Flags {
     cli.option("--n", n, "cells per side");
     cli.option("--steps", steps, "time steps");
     cli.option("--threads", threads, "OpenMP threads");
+    cli.option("--seed", seed, "random seed");
     cli.option("--vtk", vtk, "write VTK output");
     cli.option("--out", out, "output folder");
     cli.choice("--collision", collision, {"bgk", "trt", "mrt"}, "collision operator");
@@ -75,7 +77,7 @@ TEST(CommandLine, ParsesBothValueFormsAndEveryType) {
   Flags f;
   CommandLine cli = f.make();
   Args args({"--re", "400", "--cfl=0.25", "--n", "-3", "--steps=+20", "--threads", "4", "--vtk",
-             "--out=run dir", "--collision", "mrt"});
+             "--out=run dir", "--collision", "mrt", "--seed=42"});
   ASSERT_TRUE(cli.parse(args.argc(), args.argv()));
   EXPECT_EQ(f.re, 400.0);
   EXPECT_EQ(f.cfl, 0.25F);
@@ -85,6 +87,7 @@ TEST(CommandLine, ParsesBothValueFormsAndEveryType) {
   EXPECT_TRUE(f.vtk);
   EXPECT_EQ(f.out, "run dir");
   EXPECT_EQ(f.collision, "mrt");
+  EXPECT_EQ(f.seed, 42U);
   EXPECT_TRUE(cli.given("--re"));
 }
 

@@ -41,6 +41,13 @@ TEST(Json, BuildsAndDumpsInInsertionOrder) {
   EXPECT_EQ(small.dump(2), "{\n  \"a\": [\n    1,\n    \"x\"\n  ]\n}");
 }
 
+TEST(Json, ArraysFromVectors) {
+  const Json a = std::vector<double>{0.5, 1.5};
+  const Json b = std::vector<std::string>{"x", "y"};
+  EXPECT_EQ(a.dump(-1), "[0.5,1.5]");
+  EXPECT_EQ(b.dump(-1), R"(["x","y"])");
+}
+
 TEST(Json, EscapesStrings) {
   const Json s(std::string("q\"b\\n\n\t\x01 \xc3\xa9"));
   EXPECT_EQ(s.dump(), R"("q\"b\\n\n\t\u0001 )"

@@ -57,12 +57,16 @@ TEST(ImageData, PointDataRoundTripsInEveryFormat) {
   std::vector<double> rho(n);
   std::vector<float> ux(n), uy(n), uz(n);
   std::vector<std::int32_t> flag(n);
+  std::vector<std::uint8_t> solid(n);
+  std::vector<std::uint64_t> big(n);
   for (index_t i = 0; i < n; ++i) {
     rho[i] = 1.0 + 1e-3 * static_cast<double>(i) / 3.0;  // not representable in short decimals
     ux[i] = 0.1F * static_cast<float>(i);
     uy[i] = -0.5F * static_cast<float>(i % nx);
     uz[i] = static_cast<float>(i / (nx * ny));
     flag[i] = static_cast<std::int32_t>(i % 3) - 1;
+    solid[i] = static_cast<std::uint8_t>(i % 2 == 0 ? 255 : 0);
+    big[i] = (std::uint64_t{1} << 52) + static_cast<std::uint64_t>(i);
   }
   const auto dir = lbdem_io_test::scratch_dir();
   for (const auto& opt : all_formats) {
@@ -70,7 +74,9 @@ TEST(ImageData, PointDataRoundTripsInEveryFormat) {
     ImageData img(Centering::point, {nx, ny, nz}, {0.5, -1.0, 2.0}, {0.1, 0.1, 0.25});
     img.scalar("density", rho.data())
         .vector("velocity", {ux.data(), uy.data(), uz.data()})
-        .point_scalar("flag", flag.data());
+        .point_scalar("flag", flag.data())
+        .scalar("solid", solid.data())
+        .scalar("big", big.data());
     img.write(path, opt);
 
     const auto f = read_vtk(path);
@@ -101,6 +107,12 @@ TEST(ImageData, PointDataRoundTripsInEveryFormat) {
     const auto& fl = f.array("PointData", "flag");
     EXPECT_EQ(fl.type, "Int32");
     for (index_t i = 0; i < n; ++i) EXPECT_EQ(fl.values[i], flag[i]);
+    EXPECT_EQ(f.array("PointData", "solid").type, "UInt8");
+    EXPECT_EQ(f.array("PointData", "big").type, "UInt64");
+    for (index_t i = 0; i < n; ++i) {
+      EXPECT_EQ(f.array("PointData", "solid").values[i], solid[i]);
+      EXPECT_EQ(f.array("PointData", "big").values[i], static_cast<double>(big[i]));
+    }
   }
 }
 

@@ -20,6 +20,7 @@
 // no) and fit its type; floating-point values must be finite. Every mistake throws InputError
 // that names the flag, the value and what was expected; an unknown flag suggests the closest.
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -44,8 +45,8 @@ namespace lbdem::io {
 /// The value types CommandLine::option can bind.
 template <class T>
 concept CliValue = std::same_as<T, double> || std::same_as<T, float> || std::same_as<T, int> ||
-    std::same_as<T, long> || std::same_as<T, long long> || std::same_as<T, std::size_t> ||
-    std::same_as<T, bool> || std::same_as<T, std::string>;
+    std::same_as<T, long> || std::same_as<T, long long> || std::same_as<T, unsigned> ||
+    std::same_as<T, std::size_t> || std::same_as<T, bool> || std::same_as<T, std::string>;
 
 namespace detail {
 

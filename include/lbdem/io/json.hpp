@@ -49,6 +49,15 @@ class Json {
   Json(std::string s) : type_(Type::string), str_(std::move(s)) {}  // NOLINT
   Json(std::string_view s) : type_(Type::string), str_(s) {}        // NOLINT
 
+  /// An array from a std::vector of anything a Json can be made of (numbers, strings, Json).
+  template <class T>
+  requires(!std::is_same_v<T, char> && std::is_constructible_v<Json, const T&>)
+      Json(const std::vector<T>& items)
+      : type_(Type::array) {  // NOLINT(google-explicit-constructor)
+    items_.reserve(items.size());
+    for (const T& x : items) items_.emplace_back(x);
+  }
+
   [[nodiscard]] static Json object() {
     Json j;
     j.type_ = Type::object;

@@ -19,7 +19,7 @@
 // arrays, a null pointer writes zeros there). Vectors are always written with 3 components (2D
 // data gets a zero z) because ParaView's glyph and stream filters expect that. Values are written
 // as given: physical units are the caller's job (units::Converter). float arrays are written as
-// Float32, double as Float64, integers as Int32/Int64, std::uint8_t as UInt8.
+// Float32, double as Float64, integers by their type (Int32, Int64, UInt8, UInt32, UInt64).
 //
 // Formats: ascii (readable, large) or binary: each DataArray inline as base64 of
 // [byte count][raw little/big-endian data], the byte count a UInt32 or UInt64 as the VTKFile
@@ -61,56 +61,54 @@ enum class Centering { point, cell };
 template <class T>
 concept VtkScalar =
     std::same_as<T, float> || std::same_as<T, double> || std::same_as<T, std::int32_t> ||
-    std::same_as<T, std::int64_t> || std::same_as<T, std::uint8_t> || std::same_as<T, long long>;
+    std::same_as<T, std::int64_t> || std::same_as<T, long long> || std::same_as<T, std::uint8_t> ||
+    std::same_as<T, std::uint32_t> || std::same_as<T, std::uint64_t>;
 
 namespace detail {
 
-enum class VtkType { float32, float64, int32, int64, uint8 };
+enum class VtkType { float32, float64, int32, int64, uint8, uint32, uint64 };
 
 template <VtkScalar T>
 constexpr VtkType vtk_type_of() {
-  if constexpr (std::is_same_v<T, float>)
-    return VtkType::float32;
-  else if constexpr (std::is_same_v<T, double>)
-    return VtkType::float64;
-  else if constexpr (std::is_same_v<T, std::int32_t>)
-    return VtkType::int32;
-  else if constexpr (std::is_same_v<T, std::uint8_t>)
-    return VtkType::uint8;
-  else
-    return VtkType::int64;  // int64_t and long long
+  if constexpr (std::is_same_v<T, float>) return VtkType::float32;
+  if constexpr (std::is_same_v<T, double>) return VtkType::float64;
+  if constexpr (std::is_same_v<T, std::int32_t>) return VtkType::int32;
+  if constexpr (std::is_same_v<T, std::uint8_t>) return VtkType::uint8;
+  if constexpr (std::is_same_v<T, std::uint32_t>) return VtkType::uint32;
+  if constexpr (std::is_same_v<T, std::uint64_t>) return VtkType::uint64;
+  return VtkType::int64;  // int64_t and long long
+}
+
+/// Calls f(T{}) with the C++ type of a VtkType.
+template <class F>
+decltype(auto) visit_type(VtkType t, F&& f) {
+  switch (t) {
+    case VtkType::float32:
+      return f(float{});
+    case VtkType::float64:
+      return f(double{});
+    case VtkType::int32:
+      return f(std::int32_t{});
+    case VtkType::int64:
+      return f(std::int64_t{});
+    case VtkType::uint8:
+      return f(std::uint8_t{});
+    case VtkType::uint32:
+      return f(std::uint32_t{});
+    case VtkType::uint64:
+      return f(std::uint64_t{});
+  }
+  return f(double{});
 }
 
 inline const char* vtk_type_name(VtkType t) {
-  switch (t) {
-    case VtkType::float32:
-      return "Float32";
-    case VtkType::float64:
-      return "Float64";
-    case VtkType::int32:
-      return "Int32";
-    case VtkType::int64:
-      return "Int64";
-    case VtkType::uint8:
-      return "UInt8";
-  }
-  return "?";
+  constexpr const char* names[] = {"Float32", "Float64", "Int32", "Int64",
+                                   "UInt8",   "UInt32",  "UInt64"};
+  return names[static_cast<int>(t)];
 }
 
 inline std::size_t vtk_type_size(VtkType t) {
-  switch (t) {
-    case VtkType::float32:
-      return 4;
-    case VtkType::float64:
-      return 8;
-    case VtkType::int32:
-      return 4;
-    case VtkType::int64:
-      return 8;
-    case VtkType::uint8:
-      return 1;
-  }
-  return 0;
+  return visit_type(t, [](auto v) { return sizeof(v); });
 }
 
 /// A non-owning view of one array: `components` component pointers, each with a stride in
@@ -142,37 +140,15 @@ struct VtkArrayView {
     unsigned char raw[8];
     copy_element(i, c, raw);
     char buf[40];
-    std::to_chars_result res{};
-    switch (type) {
-      case VtkType::float32: {
-        float v;
-        std::memcpy(&v, raw, 4);
-        res = std::to_chars(buf, buf + sizeof buf, v);
-        break;
-      }
-      case VtkType::float64: {
-        double v;
-        std::memcpy(&v, raw, 8);
-        res = std::to_chars(buf, buf + sizeof buf, v);
-        break;
-      }
-      case VtkType::int32: {
-        std::int32_t v;
-        std::memcpy(&v, raw, 4);
-        res = std::to_chars(buf, buf + sizeof buf, v);
-        break;
-      }
-      case VtkType::int64: {
-        std::int64_t v;
-        std::memcpy(&v, raw, 8);
-        res = std::to_chars(buf, buf + sizeof buf, v);
-        break;
-      }
-      case VtkType::uint8:
-        res = std::to_chars(buf, buf + sizeof buf, unsigned{raw[0]});
-        break;
-    }
-    out.append(buf, res.ptr);
+    const char* end = visit_type(type, [&](auto tag) {
+      using T = decltype(tag);
+      T v;
+      std::memcpy(&v, raw, sizeof(T));
+      // Print bytes as numbers, not characters.
+      using P = std::conditional_t<std::is_same_v<T, std::uint8_t>, unsigned, T>;
+      return std::to_chars(buf, buf + sizeof buf, static_cast<P>(v)).ptr;
+    });
+    out.append(buf, static_cast<std::size_t>(end - buf));
   }
 };
 
