@@ -51,6 +51,29 @@ TEST(Base64, Rfc4648Vectors) {
   }
 }
 
+TEST(Base64, ChunkedInputGivesTheSameText) {
+  std::string data(100000, '\0');
+  for (std::size_t k = 0; k < data.size(); ++k) data[k] = static_cast<char>((k * 7919) % 251);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+  std::ostringstream whole;
+  {
+    lbdem::io::detail::Base64Stream b(whole);
+    b.put(bytes, data.size());
+    b.finish();
+  }
+  for (std::size_t chunk : {1, 2, 4, 5, 8, 4097}) {
+    std::ostringstream parts;
+    lbdem::io::detail::Base64Stream b(parts);
+    for (std::size_t k = 0; k < data.size(); k += chunk) {
+      b.put(bytes + k, std::min(chunk, data.size() - k));
+    }
+    b.finish();
+    EXPECT_EQ(parts.str(), whole.str()) << chunk;
+  }
+  const auto back = lbdem::io::detail::base64_decode(whole.str());
+  EXPECT_EQ(std::string(back.begin(), back.end()), data);
+}
+
 TEST(ImageData, PointDataRoundTripsInEveryFormat) {
   // 4 x 3 x 2 points, x fastest; density double, velocity float as separate components.
   const index_t nx = 4, ny = 3, nz = 2, n = nx * ny * nz;

@@ -213,14 +213,20 @@ class Base64Stream {
  public:
   explicit Base64Stream(std::ostream& os) : os_(os) {}
   void put(const unsigned char* p, std::size_t n) {
-    for (std::size_t k = 0; k < n; ++k) {
-      pending_[npending_++] = p[k];
-      if (npending_ == 3) {
-        emit3();
-        npending_ = 0;
-      }
+    std::size_t k = 0;
+    while (npending_ > 0 && npending_ < 3 && k < n) pending_[npending_++] = p[k++];
+    if (npending_ == 3) {
+      emit3(pending_);
+      npending_ = 0;
     }
-    if (out_.size() > (1u << 16)) flush_text();
+    // Whole triples straight from the input, in blocks so that out_ stays small.
+    while (n - k >= 3) {
+      const std::size_t triples = std::min<std::size_t>((n - k) / 3, 1u << 14);
+      out_.reserve(out_.size() + 4 * triples);
+      for (std::size_t t = 0; t < triples; ++t, k += 3) emit3(p + k);
+      if (out_.size() > (1u << 16)) flush_text();
+    }
+    while (k < n) pending_[npending_++] = p[k++];
   }
   void finish() {
     static constexpr char tab[] =
@@ -237,10 +243,10 @@ class Base64Stream {
   }
 
  private:
-  void emit3() {
+  void emit3(const unsigned char* t) {
     static constexpr char tab[] =
         "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    const unsigned a = pending_[0], b = pending_[1], c = pending_[2];
+    const unsigned a = t[0], b = t[1], c = t[2];
     out_ += tab[a >> 2];
     out_ += tab[((a & 3u) << 4) | (b >> 4)];
     out_ += tab[((b & 15u) << 2) | (c >> 6)];
