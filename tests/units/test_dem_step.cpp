@@ -54,8 +54,8 @@ TEST(HookeContact, UndampedContactTimeIsHalfAPeriod) {
   EXPECT_NEAR(c.recommended_step(), c.contact_time / 20.0, 1e-18);
   const Impact num =
       integrate_impact(m, 0.1, c.contact_time / 20000, [&](double x, double) { return k * x; });
-  EXPECT_NEAR(num.duration / c.contact_time, 1.0, 1e-9);
-  EXPECT_NEAR(num.exit_speed / 0.1, 1.0, 1e-9);
+  EXPECT_NEAR(num.duration / c.contact_time, 1.0, 1e-10);
+  EXPECT_NEAR(num.exit_speed / 0.1, 1.0, 1e-10);
 }
 
 TEST(HookeContact, DampedContactTimeAndRestitutionMatchTheOde) {
@@ -68,8 +68,8 @@ TEST(HookeContact, DampedContactTimeAndRestitutionMatchTheOde) {
     EXPECT_NEAR(c.restitution, e, 1e-12) << e;
     const Impact num = integrate_impact(m, 0.3, c.contact_time / 20000,
                                         [&](double x, double v) { return k * x + gamma * v; });
-    EXPECT_NEAR(num.duration / c.contact_time, 1.0, 1e-9) << e;
-    EXPECT_NEAR(num.exit_speed / 0.3, e, 1e-9) << e;
+    EXPECT_NEAR(num.duration / c.contact_time, 1.0, 1e-10) << e;
+    EXPECT_NEAR(num.exit_speed / 0.3, e, 1e-10) << e;
   }
 }
 
@@ -104,8 +104,8 @@ TEST(HertzContact, ContactTimeMatchesJohnsonAndTheOde) {
   const Impact num = integrate_impact(m_eff, v, c.contact_time / 20000, [&](double x, double) {
     return x > 0 ? K * std::pow(x, 1.5) : 0.0;
   });
-  EXPECT_NEAR(num.duration / c.contact_time, 1.0, 1e-6);
-  EXPECT_NEAR(num.exit_speed / v, 1.0, 1e-6);
+  EXPECT_NEAR(num.duration / c.contact_time, 1.0, 1e-10);
+  EXPECT_NEAR(num.exit_speed / v, 1.0, 1e-10);
   // t_c ~ v^(-1/5): 32x faster impact, half the contact time.
   EXPECT_NEAR(hertz_contact(e_eff, r_eff, m_eff, 32 * v).contact_time / c.contact_time, 0.5, 1e-12);
   EXPECT_LT(c.critical_step, c.contact_time);
