@@ -1,0 +1,1 @@
+lbdem_add_test(lattice_tests SOURCES test_lattice.cpp)
