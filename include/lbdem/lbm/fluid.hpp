@@ -1,0 +1,484 @@
+#pragma once
+// The lattice-Boltzmann fluid: populations, the fused collide-stream sweep, boundaries and the
+// stability monitor, composed from compile-time policies:
+//   Fluid<Lattice, Real, Collision, Streaming, Forcing, Hook>
+// Storage is structure-of-arrays f[q][cell] (cell = flat index with x fastest, see Grid), one
+// aligned allocation holding Streaming::arrays copies of the Q arrays.
+// One step: sweep all fluid cells (stream + collide fused, the hook in between), then fill the
+// incoming populations of the boundary links for the next step, then (every k steps) check.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "lbdem/core/error.hpp"
+#include "lbdem/core/parallel.hpp"
+#include "lbdem/core/types.hpp"
+#include "lbdem/lattice/concept.hpp"
+#include "lbdem/lbm/boundary.hpp"
+#include "lbdem/lbm/collision/concept.hpp"
+#include "lbdem/lbm/domain.hpp"
+#include "lbdem/lbm/equilibrium.hpp"
+#include "lbdem/lbm/forcing.hpp"
+#include "lbdem/lbm/grid.hpp"
+#include "lbdem/lbm/hook.hpp"
+#include "lbdem/lbm/monitor.hpp"
+#include "lbdem/lbm/streaming.hpp"
+#include "lbdem/lbm/unroll.hpp"
+
+namespace lbdem::lbm {
+
+/// Density and velocity of one cell.
+template <Real T, int D>
+struct Macro {
+  T rho;
+  std::array<T, D> u;
+};
+
+template <lattice::Lattice L, Real T, class Collision, class Streaming = AA,
+          class Forcing = NoForce, class Hook = NoHook>
+class Fluid {
+  static_assert(CollisionOperator<Collision, L, T>,
+                "lbdem::lbm::Fluid: Collision must be a collision operator for this lattice and "
+                "real type (BGK<L,T>, TRT<L,T>, MRT<L,T> or Smagorinsky<...>)");
+  static_assert(StreamingPattern<Streaming>,
+                "lbdem::lbm::Fluid: Streaming must be a streaming pattern (TwoGrid or AA)");
+  static_assert(ForcingScheme<Forcing, T, L::D>,
+                "lbdem::lbm::Fluid: Forcing must be a forcing scheme (NoForce, GuoForce<T,D>, "
+                "GuoForceField<T,D>) for this real type and dimension");
+  static_assert(CellHook<Hook, L, T>,
+                "lbdem::lbm::Fluid: Hook must have `static constexpr bool active` and, when "
+                "active, be callable as hook(const CellContext<L,T>&)");
+
+ public:
+  static constexpr int D = L::D;
+  static constexpr int Q = L::Q;
+  using lattice_type = L;
+  using real_type = T;
+  using collision_type = Collision;
+  using streaming_type = Streaming;
+
+  Fluid(Domain<D> domain, Collision collision, Forcing forcing = {}, Hook hook = {})
+      : domain_(std::move(domain)), collision_(collision), forcing_(forcing), hook_(hook) {
+    domain_.validate();
+    grid_ = Grid<D>(domain_.size);
+    for (int i = 0; i < Q; ++i)
+      nb_[i] = grid_.offset(L::c[i][0], L::c[i][1], D == 3 ? L::c[i][D - 1] : 0);
+    build_mask_and_runs();
+    const std::size_t total =
+        static_cast<std::size_t>(Streaming::arrays) * Q * static_cast<std::size_t>(grid_.stride());
+    data_.reset(static_cast<T*>(::operator new[](total * sizeof(T), std::align_val_t{64})));
+    size_ = total;
+    const BoundaryLinks links = build_links<L>(grid_, domain_, fluid_);
+    for (int p = 0; p < 2; ++p) compile_links(links, p);
+    initialize(1.0, {0, 0, 0});
+  }
+
+  // --- set-up -------------------------------------------------------------------------------
+  /// Equilibrium at uniform density and velocity.
+  void initialize(double rho, std::array<double, 3> u) {
+    initialize([&](index_t, index_t, index_t) { return std::pair{rho, u}; });
+  }
+  /// Equilibrium from init(x, y, z) -> std::pair<double rho, std::array<double,3> u>.
+  template <class Init>
+  void initialize(Init&& init) {
+    parity_ = 0;
+    step_ = 0;
+    warned_speed_ = false;
+    // Background (ghosts, solids, unused slots): rest equilibrium, so that nothing is garbage.
+    const index_t S = grid_.stride();
+    const index_t rows = S / grid_.padded(0) + 1;
+    parallel_for(0, rows, [&](index_t r) {
+      const index_t b = r * grid_.padded(0);
+      const index_t e = std::min(b + grid_.padded(0), S);
+      for (int k = 0; k < Streaming::arrays * Q; ++k)
+        for (index_t c = b; c < e; ++c) data_[static_cast<std::size_t>(k * S + c)] = T(L::w[k % Q]);
+    });
+    index_t rd[Q], wr[Q];
+    Streaming::template offsets<L>(parity_, S, nb_.data(), rd, wr);
+    parallel_for(0, static_cast<index_t>(runs_.size()), [&](index_t r) {
+      for (index_t c = runs_[static_cast<std::size_t>(r)].begin;
+           c < runs_[static_cast<std::size_t>(r)].end; ++c) {
+        const auto p = grid_.coords(c);
+        const auto [rho, u] = init(p[0], p[1], p[2]);
+        T uu[D];
+        for (int a = 0; a < D; ++a) uu[a] = T(u[static_cast<std::size_t>(a)]);
+        const T usq = squared_speed<L, T>(uu);
+        for (int i = 0; i < Q; ++i)
+          data_[static_cast<std::size_t>(rd[i] + c)] = equilibrium<L, T>(i, T(rho), uu, usq);
+      }
+    });
+    if (monitor_.keep_last_good) save_good();
+  }
+
+  void set_monitor(const MonitorSettings& m) {
+    require(m.every >= 0, "monitor interval every = ", m.every, " must be >= 0 (0 disables it)");
+    require(m.max_speed > 0 && m.warn_speed > 0, "monitor speeds must be > 0, got warn ",
+            m.warn_speed, " and max ", m.max_speed);
+    monitor_ = m;
+    if (m.keep_last_good) save_good();
+  }
+  [[nodiscard]] const MonitorSettings& monitor() const { return monitor_; }
+
+  // --- time stepping ------------------------------------------------------------------------
+  void step() {
+    sweep();
+    parity_ = 1 - parity_;
+    apply_links();
+    ++step_;
+    if (monitor_.every > 0 && step_ % monitor_.every == 0) check();
+  }
+  void run(long long steps) {
+    for (long long s = 0; s < steps; ++s) step();
+  }
+  [[nodiscard]] long long steps() const { return step_; }
+
+  // --- fields -------------------------------------------------------------------------------
+  /// The Q populations of cell `cell` at the current time (before the next step's collision).
+  void populations(index_t cell, T (&f)[Q]) const {
+    for (int i = 0; i < Q; ++i) f[i] = data_[static_cast<std::size_t>(read_offset(i) + cell)];
+  }
+  void set_populations(index_t cell, const T (&f)[Q]) {
+    for (int i = 0; i < Q; ++i) data_[static_cast<std::size_t>(read_offset(i) + cell)] = f[i];
+  }
+  /// Flat position (in data()) of population i of a cell is read_offset(i) + cell.
+  [[nodiscard]] index_t read_offset(int i) const {
+    index_t rd[Q], wr[Q];
+    Streaming::template offsets<L>(parity_, grid_.stride(), nb_.data(), rd, wr);
+    return rd[i];
+  }
+  [[nodiscard]] T* data() { return data_.get(); }
+  [[nodiscard]] const T* data() const { return data_.get(); }
+  [[nodiscard]] std::size_t data_size() const { return size_; }
+  [[nodiscard]] int parity() const { return parity_; }
+
+  [[nodiscard]] Macro<T, D> macro(index_t cell) const {
+    T f[Q];
+    populations(cell, f);
+    Macro<T, D> m{};
+    T rho = 0;
+    T j[D] = {};
+    for (int i = 0; i < Q; ++i) {
+      rho += f[i];
+      for (int a = 0; a < D; ++a) j[a] += T(L::c[i][a]) * f[i];
+    }
+    T F[D];
+    forcing_.force(cell, F);
+    m.rho = rho;
+    for (int a = 0; a < D; ++a)
+      m.u[static_cast<std::size_t>(a)] = (j[a] + (Forcing::active ? T(0.5) * F[a] : T(0))) / rho;
+    return m;
+  }
+  [[nodiscard]] T density(index_t x, index_t y, index_t z = 0) const {
+    return macro(grid_.cell(x, y, z)).rho;
+  }
+  [[nodiscard]] std::array<T, D> velocity(index_t x, index_t y, index_t z = 0) const {
+    return macro(grid_.cell(x, y, z)).u;
+  }
+  /// Total mass sum_cells sum_i f_i over fluid cells, accumulated in long double.
+  [[nodiscard]] double mass() const {
+    long double m = 0;
+    for (const Run& r : runs_)
+      for (index_t c = r.begin; c < r.end; ++c) {
+        T f[Q];
+        populations(c, f);
+        for (int i = 0; i < Q; ++i) m += f[i];
+      }
+    return static_cast<double>(m);
+  }
+  [[nodiscard]] bool is_fluid(index_t cell) const {
+    return fluid_[static_cast<std::size_t>(cell)] != 0;
+  }
+  [[nodiscard]] index_t fluid_cells() const { return fluid_count_; }
+
+  [[nodiscard]] const Grid<D>& grid() const { return grid_; }
+  [[nodiscard]] const Domain<D>& domain() const { return domain_; }
+  [[nodiscard]] const Collision& collision() const { return collision_; }
+  [[nodiscard]] Forcing& forcing() { return forcing_; }
+  [[nodiscard]] Hook& hook() { return hook_; }
+  /// Kinematic viscosity in lattice units, nu = cs^2 (tau - 1/2).
+  [[nodiscard]] double viscosity() const {
+    return L::cs2 * (static_cast<double>(collision_.tau()) - 0.5);
+  }
+
+  /// Contiguous x-runs of fluid cells [begin, end) (flat indices) the sweep iterates over.
+  struct Run {
+    index_t begin;
+    index_t end;
+  };
+  [[nodiscard]] const std::vector<Run>& runs() const { return runs_; }
+
+ private:
+  struct Deleter {
+    void operator()(T* p) const { ::operator delete[](p, std::align_val_t{64}); }
+  };
+  struct CopyEntry {
+    index_t dst;
+    index_t src;
+    T add;
+  };
+  struct OpenEntry {
+    index_t dst;
+    index_t xf;
+    int i;
+    bool pressure;
+    T rho;
+    T u[D];
+  };
+
+  void build_mask_and_runs() {
+    const auto n = grid_.sizes();
+    fluid_.assign(static_cast<std::size_t>(grid_.padded_cells()), 0);
+    for (index_t z = 0; z < n[2]; ++z)
+      for (index_t y = 0; y < n[1]; ++y) {
+        index_t start = -1;
+        for (index_t x = 0; x <= n[0]; ++x) {
+          const bool f = x < n[0] && !(domain_.solid && domain_.solid(x, y, z));
+          if (f) {
+            fluid_[static_cast<std::size_t>(grid_.cell(x, y, z))] = 1;
+            ++fluid_count_;
+            if (start < 0) start = x;
+          } else if (start >= 0) {
+            runs_.push_back({grid_.cell(start, y, z), grid_.cell(x, y, z)});
+            start = -1;
+          }
+        }
+      }
+    require(fluid_count_ > 0, "the domain has no fluid cells (the solid callback covers it all)");
+  }
+
+  void compile_links(const BoundaryLinks& links, int p) {
+    // Links feed step p: they write the slots step p reads, from the slots step 1-p wrote.
+    index_t rd[Q], wr[Q], rd_prev[Q], wr_prev[Q];
+    Streaming::template offsets<L>(p, grid_.stride(), nb_.data(), rd, wr);
+    Streaming::template offsets<L>(1 - p, grid_.stride(), nb_.data(), rd_prev, wr_prev);
+    auto& copies = copies_[static_cast<std::size_t>(p)];
+    auto& opens = opens_[static_cast<std::size_t>(p)];
+    for (const CopyLink& l : links.copies)
+      copies.push_back({rd[l.i] + l.x, wr_prev[l.j] + l.y, T(l.add)});
+    for (const OpenLink& l : links.opens) {
+      OpenEntry e{rd[l.i] + l.x, l.xf, l.i, l.pressure, T(l.rho), {}};
+      for (int a = 0; a < D; ++a) e.u[a] = T(l.u[static_cast<std::size_t>(a)]);
+      opens.push_back(e);
+    }
+    for (int i = 0; i < Q; ++i)
+      written_prev_[static_cast<std::size_t>(p)][static_cast<std::size_t>(i)] = wr_prev[i];
+  }
+
+  /// Fills the incoming boundary populations for the step of the current parity.
+  void apply_links() {
+    T* const f = data_.get();
+    const auto& copies = copies_[static_cast<std::size_t>(parity_)];
+    const auto& opens = opens_[static_cast<std::size_t>(parity_)];
+    const auto& wp = written_prev_[static_cast<std::size_t>(parity_)];
+    parallel_for(0, static_cast<index_t>(copies.size()), [&](index_t k) {
+      const CopyEntry& e = copies[static_cast<std::size_t>(k)];
+      f[e.dst] = f[e.src] + e.add;
+    });
+    if (opens.empty()) return;
+    // Open links read only post-collision slots of fluid cells and write only slots that fluid
+    // cells read from outside, so the two sets never overlap and the order does not matter.
+    parallel_for(0, static_cast<index_t>(opens.size()), [&](index_t k) {
+      const OpenEntry& e = opens[static_cast<std::size_t>(k)];
+      T post[Q];
+      T rho = 0;
+      T j[D] = {};
+      for (int i = 0; i < Q; ++i) {
+        post[i] = f[wp[static_cast<std::size_t>(i)] + e.xf];
+        rho += post[i];
+        for (int a = 0; a < D; ++a) j[a] += T(L::c[i][a]) * post[i];
+      }
+      T uf[D];
+      for (int a = 0; a < D; ++a) uf[a] = j[a] / rho;
+      const T usq_f = squared_speed<L, T>(uf);
+      const T rho_g = e.pressure ? e.rho : rho;
+      T ug[D];
+      for (int a = 0; a < D; ++a) ug[a] = e.pressure ? uf[a] : e.u[a];
+      const T usq_g = squared_speed<L, T>(ug);
+      f[e.dst] = equilibrium<L, T>(e.i, rho_g, ug, usq_g) + post[e.i] -
+                 equilibrium<L, T>(e.i, rho, uf, usq_f);
+    });
+  }
+
+  /// One fused stream-collide sweep over all fluid runs.
+  void sweep() {
+    index_t rd[Q], wr[Q];
+    Streaming::template offsets<L>(parity_, grid_.stride(), nb_.data(), rd, wr);
+    T* const base = data_.get();
+    const Run* const runs = runs_.data();
+    const T omega = collision_.omega();
+    parallel_for(0, static_cast<index_t>(runs_.size()), [&, omega](index_t r) {
+      index_t ro[Q], wo[Q];
+      for (int i = 0; i < Q; ++i) {
+        ro[i] = rd[i];
+        wo[i] = wr[i];
+      }
+      const index_t b = runs[r].begin;
+      const index_t e = runs[r].end;
+      if constexpr (Hook::active) {
+        for (index_t c = b; c < e; ++c) update_cell(base, ro, wo, c, omega);
+      } else {
+#pragma omp simd
+        for (index_t c = b; c < e; ++c) update_cell(base, ro, wo, c, omega);
+      }
+    });
+  }
+
+  inline void update_cell(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t c,
+                          T omega) {
+    T f[Q];
+    detail::unroll<Q>([&](auto i) { f[i] = base[ro[i] + c]; });
+    T rho = 0;
+    T u[D] = {};
+    detail::unroll<Q>([&](auto i) {
+      rho += f[i];
+      for (int a = 0; a < D; ++a) u[a] += T(L::c[i][a]) * f[i];
+    });
+    T F[D] = {};
+    if constexpr (Forcing::active) forcing_.force(c, F);
+    const T inv = T(1) / rho;
+    for (int a = 0; a < D; ++a) u[a] = (u[a] + (Forcing::active ? T(0.5) * F[a] : T(0))) * inv;
+    if constexpr (Hook::active) {
+      T pre[Q];
+      for (int i = 0; i < Q; ++i) pre[i] = f[i];
+      collision_.template collide<Forcing::active>(f, rho, u, F, omega);
+      hook_(CellContext<L, T>{c, pre, f, rho, u, F, omega});
+    } else {
+      collision_.template collide<Forcing::active>(f, rho, u, F, omega);
+    }
+    detail::unroll<Q>([&](auto i) { base[wo[i] + c] = f[i]; });
+  }
+
+  void save_good() {
+    good_.assign(data_.get(), data_.get() + size_);
+    good_step_ = step_;
+    good_parity_ = parity_;
+  }
+
+  void check() {
+    struct Bad {
+      index_t cell = -1;
+      int why = 0;  // 1 rho not finite, 2 rho <= 0, 3 u not finite, 4 too fast
+      T value = 0;
+    };
+    const index_t nr = static_cast<index_t>(runs_.size());
+    std::vector<Bad> bad(static_cast<std::size_t>(nr));
+    std::vector<T> vmax(static_cast<std::size_t>(nr), T(0));
+    std::vector<index_t> where(static_cast<std::size_t>(nr), -1);
+    const T umax = T(monitor_.max_speed);
+    parallel_for(0, nr, [&](index_t r) {
+      const Run run = runs_[static_cast<std::size_t>(r)];
+      T vm = 0;
+      for (index_t c = run.begin; c < run.end; ++c) {
+        const Macro<T, D> m = macro(c);
+        T u2 = 0;
+        for (int a = 0; a < D; ++a)
+          u2 += m.u[static_cast<std::size_t>(a)] * m.u[static_cast<std::size_t>(a)];
+        const T s = std::sqrt(u2);
+        int why = 0;
+        if (!std::isfinite(m.rho))
+          why = 1;
+        else if (m.rho <= 0)
+          why = 2;
+        else if (!std::isfinite(s))
+          why = 3;
+        else if (s > umax)
+          why = 4;
+        if (why) {
+          bad[static_cast<std::size_t>(r)] = {c, why, why == 4 ? s : m.rho};
+          return;
+        }
+        if (s > vm) {
+          vm = s;
+          where[static_cast<std::size_t>(r)] = c;
+        }
+      }
+      vmax[static_cast<std::size_t>(r)] = vm;
+    });
+    for (index_t r = 0; r < nr; ++r) {
+      const Bad& b = bad[static_cast<std::size_t>(r)];
+      if (b.why == 0) continue;
+      const auto p = grid_.coords(b.cell);
+      std::string place = D == 3 ? message("cell (", p[0], ", ", p[1], ", ", p[2], ")")
+                                 : message("cell (", p[0], ", ", p[1], ")");
+      std::string cause;
+      switch (b.why) {
+        case 1:
+          cause = "density is not finite";
+          break;
+        case 2:
+          cause = message("density ", b.value, " is not positive");
+          break;
+        case 3:
+          cause = "velocity is not finite";
+          break;
+        default:
+          cause = message("lattice speed |u| = ", b.value, " exceeds the limit ",
+                          monitor_.max_speed, " (Ma = ", b.value * std::sqrt(3.0),
+                          "); lower the velocity or raise the resolution/tau");
+      }
+      const long long bad_step = step_;
+      if (monitor_.keep_last_good && !good_.empty()) {
+        std::copy(good_.begin(), good_.end(), data_.get());
+        step_ = good_step_;
+        parity_ = good_parity_;
+        cause += message(" [fields restored to step ", step_, "]");
+      }
+      throw StabilityError(bad_step, place,
+                           cause + " (" + Collision::name +
+                               ", tau = " + message(static_cast<double>(collision_.tau())) + ")");
+    }
+    T vm = 0;
+    index_t at = -1;
+    for (index_t r = 0; r < nr; ++r)
+      if (vmax[static_cast<std::size_t>(r)] > vm) {
+        vm = vmax[static_cast<std::size_t>(r)];
+        at = where[static_cast<std::size_t>(r)];
+      }
+    max_speed_ = vm;
+    if (!warned_speed_ && vm > T(monitor_.warn_speed)) {
+      warned_speed_ = true;
+      const auto p = grid_.coords(at);
+      warn(message("lattice speed ", vm, " at cell (", p[0], ", ", p[1], ", ", p[2], ") exceeds ",
+                   monitor_.warn_speed, " at step ", step_,
+                   ": compressibility errors grow as Ma^2; lower the velocity scale"));
+    }
+    if (monitor_.keep_last_good) save_good();
+  }
+
+ public:
+  /// Largest lattice speed found by the last monitor check.
+  [[nodiscard]] T last_max_speed() const { return max_speed_; }
+
+ private:
+  Domain<D> domain_;
+  Grid<D> grid_;
+  Collision collision_;
+  Forcing forcing_;
+  Hook hook_;
+  std::array<index_t, Q> nb_{};
+  std::vector<std::uint8_t> fluid_;
+  index_t fluid_count_ = 0;
+  std::vector<Run> runs_;
+  std::unique_ptr<T[], Deleter> data_;
+  std::size_t size_ = 0;
+  std::array<std::vector<CopyEntry>, 2> copies_;
+  std::array<std::vector<OpenEntry>, 2> opens_;
+  std::array<std::array<index_t, Q>, 2> written_prev_{};
+  int parity_ = 0;
+  long long step_ = 0;
+  MonitorSettings monitor_{};
+  bool warned_speed_ = false;
+  T max_speed_ = 0;
+  std::vector<T> good_;
+  long long good_step_ = 0;
+  int good_parity_ = 0;
+};
+
+}  // namespace lbdem::lbm

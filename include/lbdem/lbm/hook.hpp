@@ -1,0 +1,38 @@
+#pragma once
+// The per-cell extension point of the fused collide-stream kernel, for coupling schemes
+// (partially saturated / Noble-Torczynski PSM, momentum exchange) that must act between
+// collision and the store. A hook with active == true is called once per fluid cell per step
+// with a CellContext: the pre-collision populations, the post-collision ones (which it may
+// overwrite), density, velocity, body force and the relaxation rate used. It runs inside the
+// parallel sweep: it must be safe to call concurrently for distinct cells (write per-cell
+// arrays and reduce afterwards, or use atomics). NoHook (active == false) compiles away and
+// leaves the inner loop vectorizable; an active hook gets a scalar loop.
+#include <concepts>
+
+#include "lbdem/core/types.hpp"
+#include "lbdem/lattice/concept.hpp"
+
+namespace lbdem::lbm {
+
+template <lattice::Lattice L, Real T>
+struct CellContext {
+  index_t cell;    ///< flat cell index (Grid::coords gives x, y, z)
+  const T* f_pre;  ///< Q pre-collision populations (after streaming)
+  T* f_post;       ///< Q post-collision populations; the hook may replace them
+  T rho;           ///< density
+  const T* u;      ///< D velocity components (Guo-shifted when a force acts)
+  const T* force;  ///< D body-force components (zeros without forcing)
+  T omega;         ///< shear relaxation rate used for this cell
+};
+
+struct NoHook {
+  static constexpr bool active = false;
+};
+
+template <class H, class L, class T>
+concept CellHook = requires {
+  { H::active } -> std::convertible_to<bool>;
+}
+&&(!H::active || requires(H & h, const CellContext<L, T>& ctx) { h(ctx); });
+
+}  // namespace lbdem::lbm
