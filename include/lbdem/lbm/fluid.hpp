@@ -365,14 +365,18 @@ class Fluid {
     if constexpr (Forcing::active) forcing_.force(c, F);
     const T inv = T(1) / rho;
     for (int a = 0; a < D; ++a) u[a] = (u[a] + (Forcing::active ? T(0.5) * F[a] : T(0))) * inv;
-    if constexpr (Hook::active) {
-      T pre[Q];
+    T pre[Q];
+    if constexpr (Hook::active)
       for (int i = 0; i < Q; ++i) pre[i] = f[i];
-      collision_.template collide<Forcing::active>(f, rho, u, F, omega);
-      hook_(CellContext<L, T>{c, pre, f, rho, u, F, omega});
-    } else {
-      collision_.template collide<Forcing::active>(f, rho, u, F, omega);
-    }
+    collision_.template collide<Forcing::active>(f, rho, u, F, omega);
+    // Collision conserves mass exactly in exact arithmetic, but the rounding of sum_i f_i^eq is
+    // biased (the same values round the same way step after step), which drifts the mass by
+    // ~1e-16 per step. Taking the rest population from the other Q-1 makes each cell's update
+    // conserve its density to one rounding of a subtraction.
+    T moving = 0;
+    detail::unroll<Q - 1>([&](auto k) { moving += f[k + 1]; });
+    f[0] = rho - moving;
+    if constexpr (Hook::active) hook_(CellContext<L, T>{c, pre, f, rho, u, F, omega});
     detail::unroll<Q>([&](auto i) { base[wo[i] + c] = f[i]; });
   }
 
