@@ -1,0 +1,14 @@
+#pragma once
+// lbdem::dem — discrete elements: particles (SoA), materials, contact laws, walls, neighbour
+// list, velocity-Verlet integrator, guards, contact export and packing generation.
+#include "lbdem/dem/contact_law.hpp"
+#include "lbdem/dem/contact_view.hpp"
+#include "lbdem/dem/domain.hpp"
+#include "lbdem/dem/impact.hpp"
+#include "lbdem/dem/material.hpp"
+#include "lbdem/dem/neighbor_list.hpp"
+#include "lbdem/dem/particles.hpp"
+#include "lbdem/dem/system.hpp"
+#include "lbdem/dem/time_step.hpp"
+#include "lbdem/dem/vector_ops.hpp"
+#include "lbdem/dem/wall.hpp"

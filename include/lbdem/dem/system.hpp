@@ -1,0 +1,604 @@
+#pragma once
+// A DEM system: particles, materials, walls, neighbour list and the velocity-Verlet integrator.
+//
+// One step (Δt):  v += Δt/2 F/m, ω += Δt/2 M/I;  x += Δt v;  walls move;  rebuild the Verlet list
+// if a particle moved more than skin/2;  forces;  v += Δt/2 F/m, ω += Δt/2 M/I.
+// The force on particle i is  (m_i − ρ_f V_i) g + f_ext_i + Σ contacts;  the torque
+// t_ext_i + Σ contacts. A coupling writes f_ext / t_ext (hydrodynamic load) and calls step(dt)
+// n times with them held fixed; set fluid_density to add buoyancy −ρ_f V g.
+//
+// Parallel without races: pair forces are computed once per pair (rows of the half list in
+// parallel, each pair writing its own slot); each particle then gathers its pairs through the
+// list and its transpose. Results do not depend on the thread count.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "lbdem/core/error.hpp"
+#include "lbdem/core/types.hpp"
+#include "lbdem/dem/contact_law.hpp"
+#include "lbdem/dem/contact_view.hpp"
+#include "lbdem/dem/domain.hpp"
+#include "lbdem/dem/material.hpp"
+#include "lbdem/dem/neighbor_list.hpp"
+#include "lbdem/dem/particles.hpp"
+#include "lbdem/dem/time_step.hpp"
+#include "lbdem/dem/wall.hpp"
+
+namespace lbdem::dem {
+
+/// A DEM model: real type, dimension (2: disks, 3: spheres) and contact law.
+template <Real T, int D, class Law>
+struct Model {
+  using real = T;
+  static constexpr int dim = D;
+  using contact_law = Law;
+};
+
+template <class M>
+concept DemModel = requires {
+  typename M::real;
+  typename M::contact_law;
+  { M::dim } -> std::convertible_to<int>;
+}
+&&Real<typename M::real> && (M::dim == 2 || M::dim == 3);
+
+/// Run-time checks and tolerances.
+template <Real T>
+struct Settings {
+  T skin = T(-1);               ///< Verlet skin; negative: 0.2 × the largest radius
+  long check_interval = 100;    ///< steps between state checks (0: never)
+  T max_overlap = T(0.1);       ///< run-time limit of δ / min(R_i, R_j)
+  T start_overlap = T(1e-3);    ///< allowed δ / min(R_i, R_j) in the initial state
+  bool warn_small_step = true;  ///< warn when Δt > t_c / 20
+};
+
+/// Contact time and stable step of the material table for the particles present.
+template <Real T>
+struct StepLimits {
+  T contact_time = std::numeric_limits<T>::infinity();  ///< t_c (Hooke) or T_R (Hertz)
+  T stable_step = std::numeric_limits<T>::infinity();   ///< Δt above this is refused
+  std::string where;                                    ///< which pair sets the limit
+};
+
+template <class M>
+class System {
+  static_assert(DemModel<M>,
+                "lbdem::dem::System<M>: M must be a DEM model with `real` (float or double), "
+                "`dim` (2 or 3) and `contact_law`, e.g. dem::Model<double, 3, dem::paper_law>");
+
+ public:
+  using T = typename M::real;
+  static constexpr int D = M::dim;
+  using Law = typename M::contact_law;
+  using vec = Vec<T, D>;
+  using ang = Ang<T, D>;
+
+  Particles<T, D> particles;
+  vec gravity = vec::Zero();
+  T fluid_density = T(0);  ///< buoyancy: gravity acts on (m − ρ_f V)
+  Settings<T> settings;
+
+  explicit System(const Domain<T, D>& domain)
+      : domain_(domain), materials_(calibration_of<typename Law::damping>()) {
+    domain_.validate();
+  }
+
+  // ------------------------------------------------------------------ set-up
+  int add_material(const Material<T>& m) {
+    Law::check(m, materials_.size());
+    return materials_.add(m);
+  }
+  void set_pair(int a, int b, const Material<T>& m) { materials_.set_pair(a, b, m); }
+  [[nodiscard]] const MaterialTable<T>& materials() const { return materials_; }
+
+  /// Adds a particle with mass from the material density.
+  index_t add_particle(const vec& x, const vec& v, T radius, int material) {
+    materials_.check_id(material);
+    require(radius > 0 && std::isfinite(radius), "particle ", particles.size(),
+            ": radius = ", radius, " must be finite and > 0");
+    return add_particle(x, v, radius, material,
+                        materials_.material(material).density * body_volume<D>(radius));
+  }
+  /// Adds a particle of explicit mass.
+  index_t add_particle(const vec& x, const vec& v, T radius, int material, T mass) {
+    materials_.check_id(material);
+    ready_ = false;
+    return particles.add(x, v, radius, mass, material);
+  }
+
+  int add_wall(Wall<T, D> w) {
+    materials_.check_id(w.material);
+    w.normalize(int(walls_.size()));
+    walls_.push_back(w);
+    ready_ = false;
+    return int(walls_.size()) - 1;
+  }
+  /// Walls on the 2D faces of [lo, hi] with inward normals (order −x, +x, −y, +y[, −z, +z]);
+  /// returns the id of the first.
+  int add_box(const vec& lo, const vec& hi, int material) {
+    const int first = int(walls_.size());
+    for (int d = 0; d < D; ++d) {
+      Wall<T, D> a, b;
+      a.point = lo, a.normal = vec::Unit(d), a.material = material;
+      b.point = hi, b.normal = -vec::Unit(d), b.material = material;
+      add_wall(a), add_wall(b);
+    }
+    return first;
+  }
+  [[nodiscard]] Wall<T, D>& wall(int w) { return walls_.at(std::size_t(w)); }
+  [[nodiscard]] const Wall<T, D>& wall(int w) const { return walls_.at(std::size_t(w)); }
+  [[nodiscard]] int wall_count() const { return int(walls_.size()); }
+  /// Removes a wall at once (a gate opened suddenly); its contacts end this step.
+  void remove_wall(int w) { wall(w).active = false; }
+
+  [[nodiscard]] const Domain<T, D>& domain() const { return domain_; }
+  [[nodiscard]] long step_count() const { return step_; }
+  [[nodiscard]] T time() const { return time_; }
+  [[nodiscard]] const NeighborList<T, D>& neighbors() const { return list_; }
+
+  // ------------------------------------------------------------------ time stepping
+  /// Validates the initial state, builds the neighbour list and computes the first forces.
+  /// Called by the first step(); call it again after adding particles or walls mid-run (the
+  /// start-overlap check applies only before the first step).
+  void initialize() {
+    const index_t n = particles.size();
+    for (index_t i = 0; i < n; ++i) {
+      const vec x = particles.position(i);
+      if (!domain_.inside(x)) {
+        throw InputError(message("lbdem: particle ", i, " at ", format_vec(x),
+                                 " is outside the domain ", format_vec(domain_.lo), " – ",
+                                 format_vec(domain_.hi), " on a non-periodic axis"));
+      }
+    }
+    skin_ = settings.skin;
+    if (skin_ < 0) {
+      T rmax = 0;
+      for (const T r : particles.radius) rmax = std::max(rmax, r);
+      skin_ = T(0.2) * rmax;
+    }
+    const std::size_t nw = walls_.size();
+    wall_force_.assign(std::size_t(n) * nw, vec::Zero());
+    if constexpr (Law::tangential_history) wall_ht_.assign(std::size_t(n) * nw, vec::Zero());
+    if constexpr (Law::rolling_history) wall_hr_.assign(std::size_t(n) * nw, vec::Zero());
+    rebuild();
+    if (step_ == 0) check_start_overlaps();
+    compute_forces(T(0));
+    ready_ = true;
+    checked_dt_ = T(-1);
+  }
+
+  /// Advances by one velocity-Verlet step.
+  void step(T dt) {
+    if (!ready_) initialize();
+    if (dt != checked_dt_) check_time_step(dt);
+    kick(T(0.5) * dt);
+    drift(dt);
+    for (auto& w : walls_) w.point += dt * w.velocity;
+    if (needs_rebuild()) rebuild();
+    compute_forces(dt);
+    kick(T(0.5) * dt);
+    ++step_;
+    time_ += dt;
+    if (settings.check_interval > 0 && step_ % settings.check_interval == 0) check_state();
+  }
+  void run(T dt, long steps) {
+    for (long s = 0; s < steps; ++s) step(dt);
+  }
+
+  // ------------------------------------------------------------------ guards
+  /// Contact time and stable step over the material pairs present (particles and walls).
+  [[nodiscard]] StepLimits<T> step_limits() const {
+    StepLimits<T> lim;
+    const int nm = materials_.size();
+    std::vector<T> mmin(std::size_t(nm), std::numeric_limits<T>::infinity());
+    std::vector<T> rmin(std::size_t(nm), std::numeric_limits<T>::infinity());
+    for (index_t i = 0; i < particles.size(); ++i) {
+      const auto a = std::size_t(particles.material[std::size_t(i)]);
+      mmin[a] = std::min(mmin[a], particles.mass[std::size_t(i)]);
+      rmin[a] = std::min(rmin[a], particles.radius[std::size_t(i)]);
+    }
+    std::vector<char> wall_mat(std::size_t(nm), 0);
+    for (const auto& w : walls_) wall_mat[std::size_t(w.material)] = 1;
+    for (int a = 0; a < nm; ++a) {
+      if (!std::isfinite(mmin[std::size_t(a)])) continue;
+      if constexpr (Law::normal::is_hertz) {
+        const auto& m = materials_.material(a);
+        const T tr =
+            rayleigh_time(rmin[std::size_t(a)], m.density, m.youngs_modulus, m.poisson_ratio);
+        if (tr < lim.contact_time) {
+          lim.contact_time = lim.stable_step = tr;
+          lim.where = message("Rayleigh time of material ", a, " (R = ", rmin[std::size_t(a)], ")");
+        }
+      } else {
+        for (int b = 0; b < nm; ++b) {
+          const bool wall = wall_mat[std::size_t(b)] != 0;
+          const bool part = std::isfinite(mmin[std::size_t(b)]);
+          if (!wall && !part) continue;
+          const auto& p = materials_.pair(a, b);
+          T meff = mmin[std::size_t(a)];  // against a wall
+          if (part && !wall)
+            meff = mmin[std::size_t(a)] * mmin[std::size_t(b)] /
+                   (mmin[std::size_t(a)] + mmin[std::size_t(b)]);
+          if (part && wall)
+            meff = std::min(meff, mmin[std::size_t(a)] * mmin[std::size_t(b)] /
+                                      (mmin[std::size_t(a)] + mmin[std::size_t(b)]));
+          const T tc = hooke_contact_time(p.kn, p.zeta, meff);
+          if (tc < lim.contact_time) {
+            lim.contact_time = tc;
+            lim.stable_step = hooke_stable_step(p.kn, p.zeta, meff);
+            lim.where = message("materials ", a, "-", b, " (k_n = ", p.kn, ", zeta = ", p.zeta,
+                                ", m_eff = ", meff, ")");
+          }
+        }
+      }
+    }
+    return lim;
+  }
+
+  /// Refuses Δt above the stable limit; warns above t_c / 20 (Hooke) or T_R / 5 (Hertz).
+  void check_time_step(T dt) {
+    require(dt > 0 && std::isfinite(dt), "time step dt = ", dt, " must be finite and > 0");
+    const auto lim = step_limits();
+    require(dt <= lim.stable_step, "time step dt = ", dt, " exceeds the stable limit ",
+            lim.stable_step, " set by ", lim.where, "; allowed range (0, ", lim.stable_step, "]");
+    const T advised = Law::normal::is_hertz ? lim.contact_time / 5 : lim.contact_time / 20;
+    if (settings.warn_small_step && dt > advised) {
+      warn(message("time step dt = ", dt, " is above ", Law::normal::is_hertz ? "T_R/5" : "t_c/20",
+                   " = ", advised, " (", lim.where, "); contacts are resolved by fewer than ",
+                   Law::normal::is_hertz ? "5 steps per Rayleigh time" : "20 steps"));
+    }
+    checked_dt_ = dt;
+  }
+
+  /// Stops the run (StabilityError) on a non-finite state, a particle outside a bounded axis of
+  /// the domain, or an overlap above settings.max_overlap.
+  void check_state() const {
+    const index_t n = particles.size();
+    for (index_t i = 0; i < n; ++i) {
+      const vec x = particles.position(i);
+      if (!x.allFinite() || !particles.velocity(i).allFinite() || !particles.omega(i).allFinite())
+        throw StabilityError(step_, message("particle ", i),
+                             "non-finite position, velocity or spin");
+      if (!domain_.inside(x))
+        throw StabilityError(
+            step_, message("particle ", i, " at ", format_vec(x)),
+            message("left the domain ", format_vec(domain_.lo), " – ", format_vec(domain_.hi)));
+    }
+    for (index_t i = 0; i < n; ++i) {
+      for (index_t k = list_.start[std::size_t(i)]; k < list_.start[std::size_t(i + 1)]; ++k) {
+        const index_t j = list_.partner[std::size_t(k)];
+        const T ratio = overlap(i, j) / std::min(radius(i), radius(j));
+        if (ratio > settings.max_overlap)
+          throw StabilityError(step_, message("particles ", i, " and ", j),
+                               message("overlap / radius = ", ratio, " above the limit ",
+                                       settings.max_overlap, " (time step too large or too soft)"));
+      }
+    }
+  }
+
+  // ------------------------------------------------------------------ diagnostics
+  [[nodiscard]] T kinetic_energy() const {
+    T e = 0;
+    for (index_t i = 0; i < particles.size(); ++i) {
+      const auto s = std::size_t(i);
+      e += T(0.5) * particles.mass[s] * particles.velocity(i).squaredNorm() +
+           T(0.5) * particles.inertia[s] * particles.omega(i).squaredNorm();
+    }
+    return e;
+  }
+  /// Elastic energy stored in the normal springs (tangential springs not included).
+  [[nodiscard]] T elastic_energy() const {
+    T e = 0;
+    for_each_contact([&](const ContactRecord<T, D>& c) {
+      const int mi = particles.material[std::size_t(c.i)];
+      const int mj =
+          c.wall >= 0 ? walls_[std::size_t(c.wall)].material : particles.material[std::size_t(c.j)];
+      const T ri = radius(c.i);
+      const T reff = c.wall >= 0 ? ri : ri * radius(c.j) / (ri + radius(c.j));
+      e += Law::normal::energy(materials_.pair(mi, mj), c.overlap, reff);
+    });
+    return e;
+  }
+  /// Potential energy in gravity, −Σ (m − ρ_f V) g·x.
+  [[nodiscard]] T potential_energy() const {
+    T e = 0;
+    for (index_t i = 0; i < particles.size(); ++i)
+      e -= effective_mass(i) * gravity.dot(particles.position(i));
+    return e;
+  }
+  /// Total force exerted by the particles on wall w (minus the sum of its contact forces).
+  [[nodiscard]] vec wall_force(int w) const {
+    vec f = vec::Zero();
+    const std::size_t nw = walls_.size();
+    for (index_t i = 0; i < particles.size(); ++i)
+      f -= wall_force_[std::size_t(i) * nw + std::size_t(w)];
+    return f;
+  }
+  [[nodiscard]] index_t contact_count() const {
+    index_t c = 0;
+    for_each_contact([&](const ContactRecord<T, D>&) { ++c; });
+    return c;
+  }
+  /// Calls f(ContactRecord) for every active contact (pairs first, then walls).
+  template <class F>
+  void for_each_contact(F&& f) const {
+    const index_t n = particles.size();
+    if (!ready_ && n > 0) return;
+    ContactRecord<T, D> r;
+    for (index_t i = 0; i < n; ++i) {
+      for (index_t k = list_.start[std::size_t(i)]; k < list_.start[std::size_t(i + 1)]; ++k) {
+        const index_t j = list_.partner[std::size_t(k)];
+        const vec dx = separation(i, j);
+        const T dist = dx.norm(), rs = radius(i) + radius(j);
+        if (dist >= rs) continue;
+        r.i = i, r.j = j, r.wall = -1, r.overlap = rs - dist;
+        r.normal = dx / dist;
+        const vec fk = pair_force_[std::size_t(k)];
+        r.f_normal = fk.dot(r.normal) * r.normal;
+        r.f_tangential = fk - r.f_normal;
+        r.branch_i = -(radius(i) - r.overlap / 2) * r.normal;
+        r.point = particles.position(i) + r.branch_i;
+        r.branch_j = r.branch_i + dx;
+        f(r);
+      }
+    }
+    const std::size_t nw = walls_.size();
+    for (index_t i = 0; i < n; ++i) {
+      for (std::size_t w = 0; w < nw; ++w) {
+        const vec fw = wall_force_[std::size_t(i) * nw + w];
+        const auto& wl = walls_[w];
+        const T dist = (particles.position(i) - wl.point).dot(wl.normal);
+        const T delta = radius(i) - dist;
+        if (!wl.active || delta <= 0 || fw.squaredNorm() == T(0)) continue;
+        r.i = i, r.j = -1, r.wall = int(w), r.overlap = delta, r.normal = wl.normal;
+        r.f_normal = fw.dot(wl.normal) * wl.normal;
+        r.f_tangential = fw - r.f_normal;
+        r.branch_i = -dist * wl.normal;
+        r.point = particles.position(i) + r.branch_i;
+        r.branch_j = vec::Zero();
+        f(r);
+      }
+    }
+  }
+  void export_contacts(ContactView<T, D>& view) const {
+    view.clear();
+    for_each_contact([&](const ContactRecord<T, D>& r) { view.push(r); });
+  }
+
+  /// Current Verlet skin (after initialize()).
+  [[nodiscard]] T skin() const { return skin_; }
+
+ private:
+  [[nodiscard]] T radius(index_t i) const { return particles.radius[std::size_t(i)]; }
+  [[nodiscard]] T effective_mass(index_t i) const {
+    return particles.mass[std::size_t(i)] - fluid_density * particles.volume(i);
+  }
+  [[nodiscard]] vec separation(index_t i, index_t j) const {
+    vec dx;
+    for (int d = 0; d < D; ++d)
+      dx[d] = domain_.image(
+          particles.x[std::size_t(d)][std::size_t(i)] - particles.x[std::size_t(d)][std::size_t(j)],
+          d);
+    return dx;
+  }
+  [[nodiscard]] T overlap(index_t i, index_t j) const {
+    return radius(i) + radius(j) - separation(i, j).norm();
+  }
+
+  void check_start_overlaps() const {
+    const index_t n = particles.size();
+    for (index_t i = 0; i < n; ++i) {
+      for (index_t k = list_.start[std::size_t(i)]; k < list_.start[std::size_t(i + 1)]; ++k) {
+        const index_t j = list_.partner[std::size_t(k)];
+        const T ratio = overlap(i, j) / std::min(radius(i), radius(j));
+        require(ratio <= settings.start_overlap, "particles ", i, " and ", j,
+                " overlap at the start by ", ratio,
+                " of the smaller radius; allowed <= ", settings.start_overlap);
+      }
+      for (std::size_t w = 0; w < walls_.size(); ++w) {
+        const auto& wl = walls_[w];
+        if (!wl.active) continue;
+        const T dist = (particles.position(i) - wl.point).dot(wl.normal);
+        if (dist < -radius(i)) continue;  // behind a one-sided wall: not in contact
+        if (wl.bounded() && (particles.position(i) - dist * wl.normal - wl.point).dot(wl.edge) < 0)
+          continue;
+        const T ratio = (radius(i) - dist) / radius(i);
+        require(ratio <= settings.start_overlap, "particle ", i, " overlaps wall ", w,
+                " at the start by ", ratio, " of its radius; allowed <= ", settings.start_overlap);
+      }
+    }
+  }
+
+  void kick(T h) {
+    const index_t n = particles.size();
+    auto& p = particles;
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+    for (index_t i = 0; i < n; ++i) {
+      const auto s = std::size_t(i);
+      const T hm = h * p.inv_mass[s], hi = h * p.inv_inertia[s];
+      for (int d = 0; d < D; ++d) p.v[std::size_t(d)][s] += hm * p.f[std::size_t(d)][s];
+      for (int d = 0; d < rot_dim<D>; ++d) p.w[std::size_t(d)][s] += hi * p.t[std::size_t(d)][s];
+    }
+  }
+  void drift(T dt) {
+    const index_t n = particles.size();
+    auto& p = particles;
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+    for (index_t i = 0; i < n; ++i) {
+      const auto s = std::size_t(i);
+      for (int d = 0; d < D; ++d) p.x[std::size_t(d)][s] += dt * p.v[std::size_t(d)][s];
+    }
+  }
+  [[nodiscard]] bool needs_rebuild() const {
+    const index_t n = particles.size();
+    const T lim = T(0.25) * skin_ * skin_;
+    int over = 0;
+#pragma omp parallel for schedule(static) reduction(max : over) if (n >= parallel_threshold)
+    for (index_t i = 0; i < n; ++i) {
+      T r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        const T dx =
+            particles.x[std::size_t(d)][std::size_t(i)] - x_ref_[std::size_t(d)][std::size_t(i)];
+        r2 += dx * dx;
+      }
+      if (r2 > lim) over = 1;
+    }
+    return over != 0;
+  }
+  void rebuild() {
+    const index_t n = particles.size();
+    // Wrap periodic axes into the box; the list uses minimum images from here on.
+    for (int d = 0; d < D; ++d) {
+      if (!domain_.periodic[std::size_t(d)]) continue;
+      const T lo = domain_.lo[d], L = domain_.length(d);
+      for (T& x : particles.x[std::size_t(d)]) x -= L * std::floor((x - lo) / L);
+    }
+    for (int d = 0; d < D; ++d) x_ref_[std::size_t(d)] = particles.x[std::size_t(d)];
+    list_.build(
+        particles, domain_, skin_,
+        [&](index_t count) {
+          next_pf_.assign(std::size_t(count), vec::Zero());
+          if constexpr (Law::tangential_history) next_ht_.assign(std::size_t(count), vec::Zero());
+          if constexpr (Law::rolling_history) next_hr_.assign(std::size_t(count), vec::Zero());
+        },
+        [&](index_t a, index_t b) {
+          if constexpr (Law::tangential_history) next_ht_[std::size_t(b)] = ht_[std::size_t(a)];
+          if constexpr (Law::rolling_history) next_hr_[std::size_t(b)] = hr_[std::size_t(a)];
+        });
+    pair_force_.swap(next_pf_);
+    ht_.swap(next_ht_);
+    hr_.swap(next_hr_);
+    const auto np = std::size_t(list_.pair_count());
+    torque_i_.resize(np), torque_j_.resize(np);
+    if constexpr (!Law::tangential_history) ht_.resize(np);  // unused scratch
+    if constexpr (!Law::rolling_history) hr_.resize(np);
+    (void)n;
+  }
+
+  void compute_forces(T dt) {
+    const index_t n = particles.size();
+    const auto& p = particles;
+    // 1. pair forces, one slot per pair
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+    for (index_t i = 0; i < n; ++i) {
+      const auto si = std::size_t(i);
+      vec xi, vi;
+      for (int d = 0; d < D; ++d) xi[d] = p.x[std::size_t(d)][si], vi[d] = p.v[std::size_t(d)][si];
+      const ang wi = p.omega(i);
+      const T ri = p.radius[si], mi = p.mass[si];
+      const int mati = p.material[si];
+      for (index_t k = list_.start[si]; k < list_.start[si + 1]; ++k) {
+        const auto sk = std::size_t(k);
+        const index_t j = list_.partner[sk];
+        const auto sj = std::size_t(j);
+        vec dx;
+        for (int d = 0; d < D; ++d) dx[d] = domain_.image(xi[d] - p.x[std::size_t(d)][sj], d);
+        const T r2 = dx.squaredNorm();
+        const T rj = p.radius[sj], rs = ri + rj;
+        if (r2 >= rs * rs) {
+          pair_force_[sk].setZero();
+          torque_i_[sk].setZero(), torque_j_[sk].setZero();
+          if constexpr (Law::tangential_history) ht_[sk].setZero();
+          if constexpr (Law::rolling_history) hr_[sk].setZero();
+          continue;
+        }
+        const T dist = std::sqrt(r2);
+        ContactKinematics<T, D> c;
+        c.n = dx / dist;
+        c.delta = rs - dist;
+        const T ai = ri - T(0.5) * c.delta, aj = rj - T(0.5) * c.delta;
+        c.r_eff = ri * rj / rs;
+        const T mj = p.mass[sj];
+        c.m_eff = mi * mj / (mi + mj);
+        vec vj;
+        for (int d = 0; d < D; ++d) vj[d] = p.v[std::size_t(d)][sj];
+        const ang wj = p.omega(j);
+        c.v_rel = vi - vj - cross<T, D>(ang(ai * wi + aj * wj), c.n);
+        c.w_rel = wi - wj;
+        c.dt = dt;
+        const auto res = Law::evaluate(materials_.pair(mati, p.material[sj]), c, ht_[sk], hr_[sk]);
+        pair_force_[sk] = res.fn * c.n + res.ft;
+        const ang tf = cross<T, D>(c.n, res.ft);
+        torque_i_[sk] = -ai * tf + res.t_roll;
+        torque_j_[sk] = -aj * tf - res.t_roll;
+      }
+    }
+    // 2. gather per particle: pairs, walls, gravity, external load
+    const std::size_t nw = walls_.size();
+    auto& q = particles;
+#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
+    for (index_t i = 0; i < n; ++i) {
+      const auto si = std::size_t(i);
+      vec F = effective_mass(i) * gravity;
+      ang Tq;
+      for (int d = 0; d < D; ++d) F[d] += q.f_ext[std::size_t(d)][si];
+      for (int d = 0; d < rot_dim<D>; ++d) Tq[d] = q.t_ext[std::size_t(d)][si];
+      for (index_t k = list_.start[si]; k < list_.start[si + 1]; ++k) {
+        F += pair_force_[std::size_t(k)];
+        Tq += torque_i_[std::size_t(k)];
+      }
+      for (index_t t = list_.tstart[si]; t < list_.tstart[si + 1]; ++t) {
+        const auto k = std::size_t(list_.tpair[std::size_t(t)]);
+        F -= pair_force_[k];
+        Tq += torque_j_[k];
+      }
+      for (std::size_t w = 0; w < nw; ++w) wall_contact(i, w, dt, F, Tq);
+      for (int d = 0; d < D; ++d) q.f[std::size_t(d)][si] = F[d];
+      for (int d = 0; d < rot_dim<D>; ++d) q.t[std::size_t(d)][si] = Tq[d];
+    }
+  }
+
+  void wall_contact(index_t i, std::size_t w, T dt, vec& F, ang& Tq) {
+    const auto si = std::size_t(i);
+    const std::size_t slot = si * walls_.size() + w;
+    const auto& wl = walls_[w];
+    const vec x = particles.position(i);
+    const T dist = (x - wl.point).dot(wl.normal);
+    const T ri = particles.radius[si];
+    const T delta = ri - dist;
+    bool touching = wl.active && delta > 0 && dist > -ri;
+    if (touching && wl.bounded()) touching = (x - dist * wl.normal - wl.point).dot(wl.edge) >= 0;
+    if (!touching) {
+      wall_force_[slot].setZero();
+      if constexpr (Law::tangential_history) wall_ht_[slot].setZero();
+      if constexpr (Law::rolling_history) wall_hr_[slot].setZero();
+      return;
+    }
+    ContactKinematics<T, D> c;
+    c.n = wl.normal;
+    c.delta = delta;
+    c.r_eff = ri;
+    c.m_eff = particles.mass[si];
+    const ang wi = particles.omega(i);
+    c.v_rel = particles.velocity(i) - wl.velocity - cross<T, D>(ang(dist * wi), c.n);
+    c.w_rel = wi;
+    c.dt = dt;
+    vec dummy_t = vec::Zero(), dummy_r = vec::Zero();
+    vec& ht = Law::tangential_history ? wall_ht_[slot] : dummy_t;
+    vec& hr = Law::rolling_history ? wall_hr_[slot] : dummy_r;
+    const auto res = Law::evaluate(materials_.pair(particles.material[si], wl.material), c, ht, hr);
+    const vec f = res.fn * c.n + res.ft;
+    wall_force_[slot] = f;
+    F += f;
+    Tq += -dist * cross<T, D>(c.n, res.ft) + res.t_roll;
+  }
+
+  Domain<T, D> domain_;
+  MaterialTable<T> materials_;
+  std::vector<Wall<T, D>> walls_;
+  NeighborList<T, D> list_;
+  std::array<std::vector<T>, D> x_ref_;
+  std::vector<vec> pair_force_, next_pf_, ht_, hr_, next_ht_, next_hr_;
+  std::vector<ang> torque_i_, torque_j_;
+  std::vector<vec> wall_force_, wall_ht_, wall_hr_;
+  T skin_ = 0;
+  T checked_dt_ = -1;
+  T time_ = 0;
+  long step_ = 0;
+  bool ready_ = false;
+};
+
+}  // namespace lbdem::dem
