@@ -7,6 +7,7 @@
 #include "lbdem/dem/impact.hpp"
 #include "lbdem/dem/material.hpp"
 #include "lbdem/dem/neighbor_list.hpp"
+#include "lbdem/dem/packing.hpp"
 #include "lbdem/dem/particles.hpp"
 #include "lbdem/dem/system.hpp"
 #include "lbdem/dem/time_step.hpp"

@@ -112,8 +112,9 @@ class NeighborList {
       const T L = len_[sd];
       const index_t nc = std::max<index_t>(1, static_cast<index_t>(std::floor(L / cell)));
       if (dom.periodic[sd]) {
-        require(nc >= 3, "periodic axis ", d, ": length ", L,
-                " must be at least 3 neighbour cells (3 x (2 R_max + skin) = ", 3 * cell_min, ")");
+        // minimum image: a particle must never reach two images of another
+        require(L >= 2 * cell_min, "periodic axis ", d, ": length ", L,
+                " must be at least 2 x (2 R_max + skin) = ", 2 * cell_min);
       }
       ncell_[sd] = nc;
       inv_cell_[sd] = T(nc) / L;
@@ -159,25 +160,35 @@ class NeighborList {
     std::array<T, D> xi;
     for (int d = 0; d < D; ++d) xi[std::size_t(d)] = p.x[std::size_t(d)][std::size_t(i)];
     const T ri = p.radius[std::size_t(i)];
-    constexpr int nstencil = (D == 2) ? 9 : 27;
+    // Distinct neighbour cells per axis (a periodic axis of 1 or 2 cells must not visit a cell
+    // twice through the wrap).
+    std::array<std::array<index_t, 3>, D> cand;
+    std::array<int, D> ncand;
+    for (int d = 0; d < D; ++d) {
+      const auto sd = std::size_t(d);
+      const index_t nc = ncell_[sd];
+      int m = 0;
+      for (index_t off = -1; off <= 1; ++off) {
+        index_t q = ci[sd] + off;
+        if (dom.periodic[sd])
+          q = ((q % nc) + nc) % nc;
+        else if (q < 0 || q >= nc)
+          continue;
+        bool dup = false;
+        for (int u = 0; u < m; ++u) dup |= cand[sd][std::size_t(u)] == q;
+        if (!dup) cand[sd][std::size_t(m++)] = q;
+      }
+      ncand[sd] = m;
+    }
+    int nstencil = 1;
+    for (int d = 0; d < D; ++d) nstencil *= ncand[std::size_t(d)];
     for (int s = 0; s < nstencil; ++s) {
       std::array<index_t, D> cj;
-      bool ok = true;
       int code = s;
       for (int d = 0; d < D; ++d) {
-        const index_t off = code % 3 - 1;
-        code /= 3;
-        const index_t nc = ncell_[std::size_t(d)];
-        index_t q = ci[std::size_t(d)] + off;
-        if (dom.periodic[std::size_t(d)])
-          q = (q + nc) % nc;
-        else if (q < 0 || q >= nc) {
-          ok = false;
-          break;
-        }
-        cj[std::size_t(d)] = q;
+        cj[std::size_t(d)] = cand[std::size_t(d)][std::size_t(code % ncand[std::size_t(d)])];
+        code /= ncand[std::size_t(d)];
       }
-      if (!ok) continue;
       index_t cell = 0;
       for (int d = D - 1; d >= 0; --d) cell = cell * ncell_[std::size_t(d)] + cj[std::size_t(d)];
       for (index_t k = cell_start_[std::size_t(cell)]; k < cell_start_[std::size_t(cell + 1)];
