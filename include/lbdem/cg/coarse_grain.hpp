@@ -1,0 +1,265 @@
+#pragma once
+// CoarseGrain<Real, D, Coordinates, Kernel, Fields>: the three orthogonal policies of
+// MercuryDPM's CG (which axes are resolved, how a particle spreads, what is evaluated) over a
+// regular grid of RVEs. One call bins every particle and every contact line into the grid
+// (scatter through the grid as a cell list: O(particles + contacts + RVEs)), lets the kernel
+// turn sums into densities and evaluates the field set.
+//
+// Threads: each OpenMP thread scatters into its own copy of the raw grid, reduced at the end
+// (the copies are kept between calls, so a snapshot series allocates once).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "lbdem/cg/coordinates.hpp"
+#include "lbdem/cg/fields.hpp"
+#include "lbdem/cg/kernels.hpp"
+#include "lbdem/cg/raw.hpp"
+#include "lbdem/cg/view.hpp"
+#include "lbdem/core/parallel.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace lbdem::cg {
+
+template <Real T, int D, class Coordinates, class Kernel, class Fields = StandardFields>
+class CoarseGrain {
+  static_assert(D == 2 || D == 3, "lbdem::cg::CoarseGrain: D must be 2 (disks) or 3 (spheres)");
+  static_assert(CoordinatesPolicy<Coordinates>,
+                "lbdem::cg::CoarseGrain: Coordinates must be a coordinates policy such as "
+                "cg::XYZ, cg::XZ, cg::Z or cg::Bulk (an Axes<D, mask>)");
+  static_assert(Coordinates::dim == D,
+                "lbdem::cg::CoarseGrain: the coordinates policy is for another dimension: use "
+                "XYZ/XY/XZ/YZ/X/Y/Z/Bulk for 3D particles and XY2/X2/Y2/Bulk2 for 2D disks");
+  static_assert(KernelPolicy<Kernel, D>,
+                "lbdem::cg::CoarseGrain: Kernel must provide name, validate(grid, max_radius), "
+                "particle(grid, x, r, visit), segment(grid, p, q, visit) and "
+                "finalize(grid, raw, ncomp) (see cg/kernels.hpp: Box, Lucy, Gauss)");
+  static_assert(FieldSetPolicy<Fields, D>,
+                "lbdem::cg::CoarseGrain: Fields must provide name, a Params type and "
+                "static FieldTable evaluate(const RawFields<D>&, const Params&) "
+                "(see cg/fields.hpp: StandardFields, RheologyFields)");
+
+ public:
+  using L = RawLayout<D>;
+  using Params = typename Fields::Params;
+
+  /// Domain [lo, hi] (resolved axes split into cells of about `cell`), kernel and field params.
+  CoarseGrain(const Point<D>& lo, const Point<D>& hi, double cell, Kernel kernel = {},
+              Params params = {})
+      : kernel_(kernel), params_(params) {
+    raw_.grid = Grid<D>::make(lo, hi, Coordinates::mask, cell);
+  }
+
+  /// Periodic axes (bit a: axis a), e.g. 0b011 for a slab periodic in x and y.
+  CoarseGrain& set_periodic(unsigned mask) {
+    require(mask < (1u << D), "cg::CoarseGrain: periodic mask ", mask, " names an axis beyond ", D,
+            " dimensions");
+    raw_.grid.periodic = mask;
+    return *this;
+  }
+
+  [[nodiscard]] const Grid<D>& grid() const { return raw_.grid; }
+  [[nodiscard]] const RawFields<D>& raw() const { return raw_; }
+  [[nodiscard]] const Kernel& kernel() const { return kernel_; }
+  [[nodiscard]] const Params& params() const { return params_; }
+  void set_params(const Params& p) { params_ = p; }
+
+  /// Bins particles and contacts and evaluates the field set.
+  template <class Index>
+  FieldTable compute(const ParticleView<T, D>& p, const ContactView<T, D, Index>& c) {
+    bin(p, c);
+    return Fields::evaluate(raw_, params_);
+  }
+  FieldTable compute(const ParticleView<T, D>& p) { return compute(p, ContactView<T, D>{}); }
+
+  /// Fills raw() only (densities after the kernel's finalize step).
+  template <class Index>
+  void bin(const ParticleView<T, D>& p, const ContactView<T, D, Index>& c) {
+    p.validate();
+    c.validate(p.n);
+    double rmax = 0;
+    for (index_t k = 0; k < p.n; ++k) {
+      const double r = p.radius[k];
+      require(std::isfinite(r) && r > 0, "cg: particle ", k, " has radius ", r,
+              ", it must be finite and > 0");
+      rmax = std::max(rmax, r);
+    }
+    kernel_.validate(raw_.grid, rmax);
+    const Grid<D>& g = raw_.grid;
+    const index_t ncell = g.size();
+    const int nt = thread_count();
+    buffers_.resize(static_cast<std::size_t>(nt));
+    for (auto& b : buffers_) b.assign(static_cast<std::size_t>(ncell * L::size), 0.0);
+
+    // Force-carrying particle-particle contacts per particle (Z_c).
+    ncontacts_.assign(static_cast<std::size_t>(p.n), 0.0);
+    for (index_t k = 0; k < c.n; ++k) {
+      const auto j = static_cast<index_t>(c.j[k]);
+      if (j < 0) continue;
+      bool loaded = false;
+      for (int a = 0; a < D; ++a) loaded = loaded || c.force.c[a][k] != T(0);
+      if (!loaded) continue;
+      ncontacts_[static_cast<std::size_t>(c.i[k])] += 1;
+      ncontacts_[static_cast<std::size_t>(j)] += 1;
+    }
+
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nt)
+#endif
+    {
+#if defined(_OPENMP)
+      double* buf = buffers_[static_cast<std::size_t>(omp_get_thread_num())].data();
+#pragma omp for schedule(static) nowait
+#else
+      double* buf = buffers_[0].data();
+#endif
+      for (index_t k = 0; k < p.n; ++k) {
+        Point<D> x;
+        std::array<double, D> v;
+        double v2 = 0;
+        for (int a = 0; a < D; ++a) {
+          x[a] = p.x.c[a][k];
+          v[a] = p.v.c[a][k];
+          v2 += v[a] * v[a];
+        }
+        const double r = p.radius[k], m = p.mass[k], vol = geom::ball_measure<D>(r);
+        const double nc = ncontacts_[static_cast<std::size_t>(k)];
+        wrap(g, x);
+        images(g, x, x, kernel_.reach(r), [&](const Point<D>& s) {
+          Point<D> xi = x;
+          for (int a = 0; a < D; ++a) xi[a] += s[a];
+          kernel_.particle(g, xi, r, [&](index_t cell, double w) {
+            double* q = buf + cell * L::size;
+            q[L::vol] += vol * w;
+            q[L::mass] += m * w;
+            q[L::num] += w;
+            q[L::rad] += r * w;
+            q[L::contacts] += nc * w;
+            q[L::nv2] += v2 * w;
+            const double mw = m * w;
+            for (int a = 0; a < D; ++a) {
+              q[L::mom + a] += mw * v[a];
+              q[L::nv + a] += v[a] * w;
+              q[L::nx + a] += xi[a] * w;
+              q[L::mx + a] += mw * xi[a];
+              for (int b = 0; b < D; ++b) {
+                q[L::mvv + a * D + b] += mw * v[a] * v[b];
+                q[L::nxx + a * D + b] += xi[a] * xi[b] * w;
+                q[L::mxx + a * D + b] += mw * xi[a] * xi[b];
+                q[L::nvx + a * D + b] += v[a] * xi[b] * w;
+                q[L::mvx + a * D + b] += mw * v[a] * xi[b];
+              }
+            }
+          });
+        });
+      }
+#if defined(_OPENMP)
+#pragma omp for schedule(static)
+#endif
+      for (index_t k = 0; k < c.n; ++k) {
+        Point<D> cp, f;
+        for (int a = 0; a < D; ++a) {
+          cp[a] = c.point.c[a][k];
+          f[a] = c.force.c[a][k];
+        }
+        const auto i = static_cast<index_t>(c.i[k]);
+        const auto j = static_cast<index_t>(c.j[k]);
+        line(g, buf, cp, f, branch(p, c.branch_i, i, k, cp), 1.0);
+        if (j >= 0) line(g, buf, cp, f, branch(p, c.branch_j, j, k, cp), -1.0);
+      }
+    }
+    // Reduce the thread copies into the first, in parallel over cells.
+    std::vector<double>& out = buffers_[0];
+    if (nt > 1)
+      parallel_for(0, ncell * L::size, [&](index_t q) {
+        double s = out[static_cast<std::size_t>(q)];
+        for (int t = 1; t < nt; ++t) s += buffers_[static_cast<std::size_t>(t)][q];
+        out[static_cast<std::size_t>(q)] = s;
+      });
+    raw_.data.swap(out);
+    kernel_.finalize(g, raw_.data, L::size);
+  }
+
+ private:
+  /// Branch vector from the contact point to a particle centre: given, or from the positions.
+  static Point<D> branch(const ParticleView<T, D>& p, const StridedVec<T, D>& given,
+                         index_t particle, index_t k, const Point<D>& cp) {
+    Point<D> b;
+    for (int a = 0; a < D; ++a)
+      b[a] = given.empty() ? static_cast<double>(p.x.c[a][particle]) - cp[a]
+                           : static_cast<double>(given.c[a][k]);
+    return b;
+  }
+
+  /// Moves x into [lo, hi) along periodic axes.
+  static void wrap(const Grid<D>& g, Point<D>& x) {
+    for (int a = 0; a < D; ++a)
+      if (g.is_periodic(a)) {
+        const double len = g.length(a);
+        x[a] -= len * std::floor((x[a] - g.lo[a]) / len);
+      }
+  }
+
+  /// Calls f(shift applied to [p, q]) for the original and each periodic image that the
+  /// object spanning [p, q] (grown by `reach`) overlaps.
+  template <class F>
+  static void images(const Grid<D>& g, const Point<D>& p, const Point<D>& q, double reach, F&& f) {
+    std::array<std::array<double, 3>, D> shifts{};
+    std::array<int, D> ns{};
+    int total = 1;
+    for (int a = 0; a < D; ++a) {
+      ns[a] = 1;
+      shifts[a][0] = 0;
+      if (g.is_periodic(a)) {
+        const double len = g.length(a);
+        if (std::min(p[a], q[a]) - reach < g.lo[a]) shifts[a][ns[a]++] = len;
+        if (std::max(p[a], q[a]) + reach >= g.hi[a]) shifts[a][ns[a]++] = -len;
+      }
+      total *= ns[a];
+    }
+    if (total == 1) {
+      f(Point<D>{});
+      return;
+    }
+    for (int combo = 0; combo < total; ++combo) {
+      Point<D> s{};
+      int rest = combo;
+      for (int a = 0; a < D; ++a) {
+        s[a] = shifts[a][rest % ns[a]];
+        rest /= ns[a];
+      }
+      f(s);
+    }
+  }
+
+  /// Contact line from the contact point to a particle centre, carrying sign * f ⊗ b.
+  void line(const Grid<D>& g, double* buf, Point<D> cp, const Point<D>& f, const Point<D>& b,
+            double sign) const {
+    wrap(g, cp);
+    Point<D> q;
+    for (int a = 0; a < D; ++a) q[a] = cp[a] + b[a];
+    std::array<double, D * D> fb;
+    for (int a = 0; a < D; ++a)
+      for (int e = 0; e < D; ++e) fb[a * D + e] = sign * f[a] * b[e];
+    images(g, cp, q, kernel_.reach(0.0), [&](const Point<D>& s) {
+      Point<D> ps = cp, qs = q;
+      for (int a = 0; a < D; ++a) ps[a] += s[a], qs[a] += s[a];
+      kernel_.segment(g, ps, qs, [&](index_t cell, double w) {
+        double* out = buf + cell * L::size + L::sc;
+        for (int k = 0; k < D * D; ++k) out[k] += fb[k] * w;
+      });
+    });
+  }
+
+  Kernel kernel_;
+  Params params_;
+  RawFields<D> raw_;
+  std::vector<std::vector<double>> buffers_;
+  std::vector<double> ncontacts_;
+};
+
+}  // namespace lbdem::cg
