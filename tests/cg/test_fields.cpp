@@ -203,58 +203,7 @@ TEST(ContactStress, WallContactUsesTheBranchToTheContactPoint) {
 
 // --- a packing at rest under gravity -------------------------------------------------------------
 
-// 3 x 3 columns of n_z spheres (d = 1) touching vertically and laterally, periodic in x and y.
-// Vertical contact above layer k carries the weight of the n_z - k - 1 spheres above; the floor
-// carries n_z; lateral contacts in layer k carry m g (n_z - k - ½) so that the stress is
-// isotropic. At slab centres the stress then equals the weight of material above per area.
-struct Column {
-  Particles<3> p;
-  Contacts<3> c;
-  int nz = 12;
-  double m = 1.3, g = 9.81, d = 1, r = 0.5;
-  Column() {
-    auto id = [](int i, int j, int k) { return static_cast<index_t>(i + 3 * (j + 3 * k)); };
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i) p.add({i + 0.5, j + 0.5, k + 0.5}, {0, 0, 0}, r, m);
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < 3; ++j)
-        for (int i = 0; i < 3; ++i) {
-          const double x = i + 0.5, y = j + 0.5, z = k + 0.5;
-          if (k == 0) c.add(id(i, j, k), -1, {x, y, 0}, {0, 0, m * g * nz}, {0, 0, r}, {0, 0, 0});
-          if (k + 1 < nz)  // force on the upper sphere from the lower one
-            c.add(id(i, j, k + 1), id(i, j, k), {x, y, z + r}, {0, 0, m * g * (nz - k - 1)},
-                  {0, 0, r}, {0, 0, -r});
-          const double fh = m * g * (nz - k - 0.5);
-          // Right (x) and back (y) neighbours, across the periodic boundary for the last column;
-          // force on this sphere from the neighbour pushes it back (-x / -y).
-          c.add(id(i, j, k), id((i + 1) % 3, j, k), {x + r, y, z}, {-fh, 0, 0}, {-r, 0, 0},
-                {r, 0, 0});
-          c.add(id(i, j, k), id(i, (j + 1) % 3, k), {x, y + r, z}, {0, -fh, 0}, {0, -r, 0},
-                {0, r, 0});
-        }
-  }
-  /// Weight of material above height z per unit area.
-  [[nodiscard]] double weight_above(double z) const {
-    double w = 0;
-    for (int k = 0; k < nz; ++k) {
-      const double u = z - (k + 0.5);
-      if (u <= -r)
-        w += 1;
-      else if (u < r) {
-        const double h = r - u;
-        w += pi * h * h * (3 * r - h) / 3 / (4.0 / 3.0 * pi * r * r * r);
-      }
-    }
-    return w * m * g / (d * d);
-  }
-  [[nodiscard]] double slab_weight(double z0, double z1) const {  // mean over [z0, z1]
-    double s = 0;
-    const int n = 4000;
-    for (int q = 0; q < n; ++q) s += weight_above(z0 + (q + 0.5) * (z1 - z0) / n);
-    return s / n;
-  }
-};
+using cgtest::Column;
 
 TEST(StaticPacking, PressureEqualsTheWeightAboveAndMomentumBalances) {
   const Column col;

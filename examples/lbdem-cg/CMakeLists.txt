@@ -1,0 +1,3 @@
+# lbdem-cg: coarse-grains a CSV snapshot series (docs/guide-cg.md) into fields, averages and fits.
+add_executable(lbdem-cg main.cpp run2d.cpp run3d.cpp)
+target_link_libraries(lbdem-cg PRIVATE lbdem::lbdem lbdem_project_options)

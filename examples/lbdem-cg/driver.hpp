@@ -1,0 +1,183 @@
+#pragma once
+// The work of lbdem-cg for one (dimension, coordinates, kernel) choice.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "lbdem/cg.hpp"
+#include "lbdem/cg/average.hpp"
+#include "lbdem/cg/fit.hpp"
+#include "lbdem/cg/output.hpp"
+#include "lbdem/cg/phase.hpp"
+#include "lbdem/cg/snapshot.hpp"
+#include "options.hpp"
+
+namespace lbdem_cg {
+
+namespace cg = lbdem::cg;
+using lbdem::index_t;
+
+template <int D>
+cg::Point<D> corner(const std::string& flag, const std::string& s) {
+  const auto v = parse_list(flag, s, D);
+  cg::Point<D> p{};
+  for (int a = 0; a < D; ++a) p[a] = v[static_cast<std::size_t>(a)];
+  return p;
+}
+
+inline unsigned axes_mask(const std::string& flag, const std::string& s, int dim) {
+  unsigned m = 0;
+  for (char ch : s) {
+    const int a = ch == 'x' ? 0 : ch == 'y' ? 1 : ch == 'z' ? 2 : -1;
+    lbdem::require(a >= 0 && a < dim, "lbdem-cg: ", flag, " '", s, "': axis '", ch,
+                   "' is not one of ", dim == 3 ? "x, y, z" : "x, y");
+    m |= 1u << a;
+  }
+  return m;
+}
+
+template <int D, class Coords, class Kernel>
+int run_series(const Options& o, const Kernel& kernel) {
+  std::vector<cg::SeriesEntry> series;
+  if (!o.series.empty()) {
+    series = cg::read_series(o.series);
+  } else {
+    series.push_back({0.0, o.particles, o.contacts});
+  }
+  std::filesystem::create_directories(o.out);
+
+  // Domain: given, or the first snapshot's bounding box grown by the largest radius.
+  const auto first = cg::read_snapshot<D>(series[0].particles, series[0].contacts);
+  cg::Point<D> lo{}, hi{};
+  for (int a = 0; a < D; ++a) {
+    lbdem::require(first.particles() > 0, "lbdem-cg: ", series[0].particles, " has no particles");
+    const double rmax = *std::max_element(first.r.begin(), first.r.end());
+    lo[a] = *std::min_element(first.x[a].begin(), first.x[a].end()) - rmax;
+    hi[a] = *std::max_element(first.x[a].begin(), first.x[a].end()) + rmax;
+  }
+  if (!o.lo.empty()) lo = corner<D>("--lo", o.lo);
+  if (!o.hi.empty()) hi = corner<D>("--hi", o.hi);
+
+  cg::RheologyParams params;
+  params.eta_f = o.eta_f;
+  params.rho_s = o.rho_s;
+  params.d = o.d;
+  params.G_0 = o.G_0;
+  params.G_Y = o.G_Y >= 0 ? o.G_Y : 0;
+  params.subtract_mean_shear = !o.raw_temperature;
+  params.validate();
+  cg::CoarseGrain<double, D, Coords, Kernel, cg::RheologyFields> engine(lo, hi, o.cell, kernel,
+                                                                        params);
+  engine.set_periodic(axes_mask("--periodic", o.periodic, D));
+
+  // Pass 1 (only when G_Y is to be estimated): φ and G of every defined RVE in the window.
+  const auto in_window = [&](double t) { return t >= o.t_start && t <= o.t_end; };
+  double phi0 = o.phi0;
+  if (o.G_Y < 0) {
+    std::vector<double> Gs, phis;
+    for (std::size_t s = 0; s < series.size(); ++s) {
+      const auto snap =
+          s == 0 ? first : cg::read_snapshot<D>(series[s].particles, series[s].contacts);
+      const auto t = engine.compute(snap.particle_view(), snap.contact_view());
+      const index_t cG = t.column("G"), cphi = t.column("phi");
+      if (s == 0 && phi0 < 0) {  // initial packing: mean φ over occupied RVEs
+        double sum = 0;
+        index_t n = 0;
+        for (index_t i = 0; i < t.n; ++i)
+          if (!(t.flags[i] & cg::empty)) sum += t.at(cphi, i), ++n;
+        phi0 = n > 0 ? sum / static_cast<double>(n) : 0;
+      }
+      if (!in_window(series[s].t)) continue;
+      for (index_t i = 0; i < t.n; ++i)
+        if (t.defined(cG, i) && t.at(cG, i) > 0)
+          Gs.push_back(t.at(cG, i)), phis.push_back(t.at(cphi, i));
+    }
+    double gy = 0;
+    bool found = false;
+    if (!Gs.empty()) {
+      const auto y = cg::estimate_g_yield(Gs, phis, phi0, o.phi_tol);
+      gy = std::min(y.G_Y, params.G_0);
+      found = y.found;
+    }
+    params.G_Y = gy;
+    engine.set_params(params);
+    std::fprintf(stderr, "lbdem-cg: G_Y %s = %.4g (phi0 = %.4f, tolerance %.4g)\n",
+                 found ? "estimated" : "not found, set to the largest G seen", gy, phi0, o.phi_tol);
+  }
+
+  // Pass 2: fields per snapshot, time average over the window, samples for the fits.
+  cg::FieldCsv<D> csv(o.out + "/fields.csv", engine.grid());
+  cg::FieldAverage avg;
+  std::vector<double> Gs, mus, phis;
+  std::array<index_t, 3> states{0, 0, 0};
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    const auto snap =
+        s == 0 ? first : cg::read_snapshot<D>(series[s].particles, series[s].contacts);
+    const auto t = engine.compute(snap.particle_view(), snap.contact_view());
+    csv.write(series[s].t, t);
+    if (o.vti) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/fields_%05zu.vti", s);
+      cg::write_vti(o.out + name, engine.grid(), t);
+    }
+    if (!in_window(series[s].t)) continue;
+    avg.add(t);
+    const index_t cG = t.column("G"), cmu = t.column("mu"), cphi = t.column("phi"),
+                  cst = t.column("state");
+    for (index_t i = 0; i < t.n; ++i) {
+      if (!t.defined(cG, i)) continue;
+      states[static_cast<std::size_t>(t.at(cst, i))] += 1;
+      if (t.defined(cmu, i))
+        Gs.push_back(t.at(cG, i)), mus.push_back(t.at(cmu, i)), phis.push_back(t.at(cphi, i));
+    }
+  }
+  lbdem::require(avg.samples() > 0, "lbdem-cg: no snapshot in the window [", o.t_start, ", ",
+                 o.t_end, "]");
+  cg::FieldCsv<D>(o.out + "/mean.csv", engine.grid()).write(0.0, avg.mean());
+  cg::FieldCsv<D>(o.out + "/stderr.csv", engine.grid()).write(0.0, avg.standard_error());
+
+  std::ofstream fits(o.out + "/fits.csv");
+  lbdem::require(fits.good(), "lbdem-cg: cannot write ", o.out, "/fits.csv");
+  fits.precision(8);
+  fits << "# lbdem-cg: mu = mu_c (1 + a G^1/2), phi = phi_c (1 - b G^1/2) over G >= G_0 "
+          "(Ge et al., arXiv 2408.13730); stderr from least squares\n"
+       << "quantity,value,stderr,n\n"
+       << "G_Y," << params.G_Y << ",0," << Gs.size() << '\n'
+       << "G_0," << params.G_0 << ",0," << Gs.size() << '\n';
+  const auto total = static_cast<double>(std::max<index_t>(1, states[0] + states[1] + states[2]));
+  fits << "fraction_solid," << states[0] / total << ",0," << states[0] << '\n'
+       << "fraction_creeping," << states[1] / total << ",0," << states[1] << '\n'
+       << "fraction_fluid," << states[2] / total << ",0," << states[2] << '\n';
+  try {
+    const auto fm = cg::fit_g_law(Gs, mus, params.G_0);
+    const auto fp = cg::fit_g_law(Gs, phis, params.G_0);
+    fits << "mu_c," << fm.c << ',' << fm.se_c << ',' << fm.n << '\n'
+         << "a," << fm.k << ',' << fm.se_k << ',' << fm.n << '\n'
+         << "phi_c," << fp.c << ',' << fp.se_c << ',' << fp.n << '\n'
+         << "b," << -fp.k << ',' << fp.se_k << ',' << fp.n << '\n';
+  } catch (const lbdem::InputError& e) {
+    std::fprintf(stderr, "lbdem-cg: no G-law fit: %s\n", e.what());
+  }
+  std::fprintf(
+      stderr, "lbdem-cg: %zu snapshots, %lld RVEs, %s kernel -> %s/{fields,mean,stderr,fits}.csv\n",
+      series.size(), static_cast<long long>(engine.grid().size()), Kernel::name, o.out.c_str());
+  return 0;
+}
+
+/// Picks the kernel from the options.
+template <int D, class Coords>
+int run_kernel(const Options& o) {
+  const double w = o.width > 0 ? o.width : o.cell;
+  if (o.kernel == "box") return run_series<D, Coords>(o, cg::Box{o.stencil});
+  if (o.kernel == "box-centre")
+    return run_series<D, Coords>(o, cg::Box{o.stencil, cg::Box::Volume::centre});
+  if (o.kernel == "lucy") return run_series<D, Coords>(o, cg::Lucy(w, o.line_points));
+  if (o.kernel == "gauss") return run_series<D, Coords>(o, cg::Gauss(w, o.cutoff, o.line_points));
+  throw lbdem::InputError("lbdem: lbdem-cg: --kernel '" + o.kernel +
+                          "' is not one of box, box-centre, lucy, gauss");
+}
+
+}  // namespace lbdem_cg

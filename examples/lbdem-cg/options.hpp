@@ -1,0 +1,30 @@
+#pragma once
+// Options of lbdem-cg and the (small) command-line parser. The parser is kept local and minimal
+// until lbdem::io::CommandLine lands; the flags and their meaning stay the same.
+#include <array>
+#include <string>
+#include <vector>
+
+namespace lbdem_cg {
+
+struct Options {
+  std::string series, particles, contacts, out = "out/cg";
+  int dim = 3;
+  std::string coords = "xz", kernel = "box", periodic;
+  double cell = 0.9, width = 0, cutoff = 3;
+  int stencil = 0, line_points = 4;
+  std::string lo, hi;  // "x,y[,z]"; empty: particle bounding box
+  double eta_f = 0, rho_s = 0, d = 0, G_Y = -1, G_0 = 0.002, phi0 = -1, phi_tol = 0.005;
+  double t_start = -1e300, t_end = 1e300;
+  bool vti = false, raw_temperature = false;
+};
+
+/// Parses argv; returns false after printing --help. Throws lbdem::InputError on bad input.
+bool parse(int argc, char** argv, Options& o);
+
+std::vector<double> parse_list(const std::string& flag, const std::string& s, int n);
+
+int run2d(const Options& o);
+int run3d(const Options& o);
+
+}  // namespace lbdem_cg

@@ -1,0 +1,217 @@
+// Snapshot format reader/writer (cg/snapshot.hpp), field output (cg/output.hpp) and the
+// lbdem-cg tool run end to end on a generated snapshot series.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "cg_test_util.hpp"
+#include "lbdem/cg.hpp"
+#include "lbdem/cg/output.hpp"
+#include "lbdem/cg/snapshot.hpp"
+
+namespace {
+
+using namespace lbdem::cg;
+namespace fs = std::filesystem;
+using lbdem::index_t;
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("lbdem_cg_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write_file(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+std::string error_of(const std::string& particles, const std::string& contacts) {
+  try {
+    (void)read_snapshot<3>(particles, contacts);
+  } catch (const lbdem::InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+/// The static column as a snapshot (SoA copy), sheared with v_x = γ̇ z.
+Snapshot<3> column_snapshot(double t, double shear) {
+  const cgtest::Column col;
+  Snapshot<3> s;
+  s.t = t;
+  s.has_branches = true;
+  for (int a = 0; a < 3; ++a) {
+    s.x[a] = col.p.x[static_cast<std::size_t>(a)];
+    s.v[a].assign(s.x[a].size(), 0.0);
+    s.cp[a] = col.c.c[static_cast<std::size_t>(a)];
+    s.f[a] = col.c.f[static_cast<std::size_t>(a)];
+    s.bi[a] = col.c.bi[static_cast<std::size_t>(a)];
+    s.bj[a] = col.c.bj[static_cast<std::size_t>(a)];
+  }
+  for (std::size_t k = 0; k < s.x[2].size(); ++k) s.v[0][k] = shear * s.x[2][k];
+  s.r = col.p.r;
+  s.m = col.p.m;
+  s.ci = col.c.i;
+  s.cj = col.c.j;
+  return s;
+}
+
+TEST(Snapshot, WriteThenReadGivesTheSameFields) {
+  const auto d = scratch("roundtrip");
+  const auto s = column_snapshot(0.0, 0.3);
+  write_snapshot(s, (d / "p.csv").string(), (d / "c.csv").string());
+  const auto r = read_snapshot<3>((d / "p.csv").string(), (d / "c.csv").string());
+  ASSERT_EQ(r.particles(), s.particles());
+  ASSERT_EQ(r.contacts(), s.contacts());
+  EXPECT_TRUE(r.has_branches);
+  // Same CG result from the original and the file.
+  CoarseGrain<double, 3, Z, Box> cg({0, 0, 0}, {3, 3, 12}, 1.0);
+  cg.set_periodic(0b011);
+  const auto a = cg.compute(s.particle_view(), s.contact_view());
+  const auto b = cg.compute(r.particle_view(), r.contact_view());
+  for (std::size_t q = 0; q < a.data.size(); ++q) EXPECT_DOUBLE_EQ(a.data[q], b.data[q]);
+}
+
+TEST(Snapshot, IdsDensityColumnsCommentsAnd2D) {
+  const auto d = scratch("ids");
+  write_file(d / "p.csv", "# two disks\nid,x,y,vx,vy,r,rho\n10,0,0,1,0,0.5,2\n20,1,0,0,0,0.5,2\n");
+  write_file(d / "c.csv", "i,j,cx,cy,fx,fy\n10,20,0.5,0,-1,0\n20,-1,1.5,0,-2,0\n");
+  const auto s = read_snapshot<2>((d / "p.csv").string(), (d / "c.csv").string());
+  ASSERT_EQ(s.particles(), 2);
+  EXPECT_NEAR(s.m[0], 2 * std::numbers::pi * 0.25, 1e-15);  // m = ρ π r²
+  EXPECT_EQ(s.ci[0], 0);
+  EXPECT_EQ(s.cj[0], 1);
+  EXPECT_EQ(s.ci[1], 1);
+  EXPECT_EQ(s.cj[1], -1);
+}
+
+TEST(Snapshot, BadFilesGiveClearErrors) {
+  const auto d = scratch("bad");
+  const auto p = (d / "p.csv").string(), c = (d / "c.csv").string();
+  const auto has = [](const std::string& s, const std::string& what) {
+    return s.find(what) != std::string::npos;
+  };
+  EXPECT_TRUE(has(error_of((d / "nope.csv").string(), ""), "cannot open"));
+  write_file(p, "x,y,z,vx,vy,vz,m\n0,0,0,0,0,0,1\n");
+  EXPECT_TRUE(has(error_of(p, ""), "missing column 'r'"));
+  write_file(p, "x,y,z,vx,vy,vz,r,m\n0,0,0,0,0,0,0.5,1\n0,abc,0,0,0,0,0.5,1\n");
+  EXPECT_TRUE(has(error_of(p, ""), "line 3, column 'y': 'abc' is not a number"));
+  write_file(p, "x,y,z,vx,vy,vz,r,m\n0,0,0,0,0,0,-0.5,1\n");
+  EXPECT_TRUE(has(error_of(p, ""), "radius -0.5 must be > 0"));
+  write_file(p, "x,y,vx,vy,r,m\n0,0,0,0,0.5,1\n");
+  EXPECT_TRUE(has(error_of(p, ""), "missing column 'z' (a 3D snapshot; use --dim 2 for disks)"));
+  write_file(p, "x,y,z,vx,vy,vz,r,m\n0,0,0,0,0,0,0.5,1\n");
+  write_file(c, "i,j,cx,cy,cz,fx,fy,fz\n0,3,0,0,0,1,0,0\n");
+  EXPECT_TRUE(has(error_of(p, c), "j = 3 but there are 1 particles"));
+  write_file(c, "i,j,cx,cy,cz,fx,fy,fz\n0,-1,0,0\n");
+  EXPECT_TRUE(has(error_of(p, c), "line 2 has 4 fields, the header has 8"));
+  write_file(d / "s.csv", "t,particles\n1,p.csv\n0.5,p.csv\n");
+  try {
+    (void)read_series((d / "s.csv").string());
+    FAIL();
+  } catch (const lbdem::InputError& e) {
+    EXPECT_TRUE(has(e.what(), "line 3: time 0.5 does not increase")) << e.what();
+  }
+}
+
+TEST(Output, CsvHasAHeaderAndOneRowPerRveAndVtiIsImageData) {
+  const auto d = scratch("out");
+  const auto s = column_snapshot(0.0, 0.0);
+  CoarseGrain<double, 3, Z, Box, RheologyFields> cg({0, 0, 0}, {3, 3, 12}, 2.0);
+  cg.set_periodic(0b011);
+  const auto t = cg.compute(s.particle_view(), s.contact_view());
+  {
+    FieldCsv<3> csv((d / "f.csv").string(), cg.grid());
+    csv.write(0.0, t);
+    csv.write(1.0, t);
+  }
+  std::ifstream in(d / "f.csv");
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t,ix,iy,iz,x,y,z,flags,phi,rho,", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 2 * 6);
+  write_vti((d / "f.vti").string(), cg.grid(), t);
+  std::stringstream vti;
+  vti << std::ifstream(d / "f.vti").rdbuf();
+  EXPECT_NE(vti.str().find("WholeExtent=\"0 1 0 1 0 6\""), std::string::npos);
+  EXPECT_NE(vti.str().find("Name=\"mu\""), std::string::npos);
+  EXPECT_EQ(vti.str().find("nan"), std::string::npos);
+}
+
+#ifdef LBDEM_CG_TOOL
+std::string slurp(const fs::path& p) {
+  std::stringstream ss;
+  ss << std::ifstream(p).rdbuf();
+  return ss.str();
+}
+
+int tool(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(LBDEM_CG_TOOL) + " " + args + " > " + log.string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+TEST(Tool, RunsASeriesAndWritesFieldsAveragesAndFits) {
+  const auto d = scratch("tool");
+  std::ofstream idx(d / "index.csv");
+  idx << "t,particles,contacts\n";
+  for (int k = 0; k < 4; ++k) {
+    const auto s = column_snapshot(0.1 * k, 2.0 * (k + 1));
+    const std::string p = "p" + std::to_string(k) + ".csv", c = "c" + std::to_string(k) + ".csv";
+    write_snapshot(s, (d / p).string(), (d / c).string());
+    idx << 0.1 * k << ',' << p << ',' << c << '\n';
+  }
+  idx.close();
+  const auto out = d / "out";
+  ASSERT_EQ(tool("--series " + (d / "index.csv").string() + " --coords z --cell 1 --periodic xy" +
+                     " --lo 0,0,0 --hi 3,3,12 --eta-f 1e-3 --GY 1e-5 --out " + out.string(),
+                 d / "log.txt"),
+            0)
+      << slurp(d / "log.txt");
+  for (const char* f : {"fields.csv", "mean.csv", "stderr.csv", "fits.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  // mean.csv: pressure = weight above the slab centre (the column's static stresses).
+  std::ifstream in(out / "mean.csv");
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
+  const auto col = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  const cgtest::Column c;
+  int k = 0;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) v.push_back(std::stod(x));
+    const double w = c.weight_above(k + 0.5);
+    EXPECT_NEAR(v[col("P")], w, 1e-9 * w) << k;
+    ++k;
+  }
+  EXPECT_EQ(k, 12);
+  EXPECT_NE(slurp(out / "fits.csv").find("G_Y,1e-05"), std::string::npos);
+}
+
+TEST(Tool, HelpAndBadInputGiveClearMessages) {
+  const auto d = scratch("toolerr");
+  EXPECT_EQ(tool("--help", d / "h.txt"), 0);
+  EXPECT_NE(slurp(d / "h.txt").find("--series FILE"), std::string::npos);
+  EXPECT_EQ(tool("--bogus 1", d / "e1.txt"), 2);
+  EXPECT_NE(slurp(d / "e1.txt").find("unknown flag '--bogus'"), std::string::npos);
+  EXPECT_EQ(tool("--particles " + (d / "none.csv").string(), d / "e2.txt"), 2);
+  EXPECT_NE(slurp(d / "e2.txt").find("cannot open"), std::string::npos);
+  EXPECT_EQ(tool("--particles x.csv --cell abc", d / "e3.txt"), 2);
+  EXPECT_NE(slurp(d / "e3.txt").find("--cell 'abc' is not a number"), std::string::npos);
+  EXPECT_EQ(tool("--particles x.csv --dim 4", d / "e4.txt"), 2);
+  EXPECT_NE(slurp(d / "e4.txt").find("--dim 4 must be 2 or 3"), std::string::npos);
+}
+#endif
+
+}  // namespace
