@@ -17,6 +17,9 @@
 #   PLB_FLOAT=0      1: also build and run Palabos in float
 #   BUILD_DIR=<repo>/build/peers   where plb_bench is built and the peers run (logs land here)
 #   SKIP_INSTALL=0   1: do not apt-get install missing packages
+#   QUIET_WAIT=0     seconds to wait, before each run, for the machine to become quiet (other
+#                    processes using < QUIET_BELOW of all cores over a 2 s sample); 0 = never wait
+#   QUIET_BELOW=0.25
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -40,6 +43,8 @@ RANKS="${RANKS:-1 2}"
 PLB_FLOAT="${PLB_FLOAT:-0}"
 BUILD_DIR="${BUILD_DIR:-$repo/build/peers}"
 SKIP_INSTALL="${SKIP_INSTALL:-0}"
+QUIET_WAIT="${QUIET_WAIT:-0}"
+QUIET_BELOW="${QUIET_BELOW:-0.25}"
 mkdir -p "$BUILD_DIR"
 BUILD_DIR="$(cd "$BUILD_DIR" && pwd)"
 
@@ -105,10 +110,30 @@ load_end() {  # sets $others (not in $(...): a subshell does not see our childre
     'BEGIN { f = t > 0 ? (b - (o1 - o0) * hz) / t : 0; if (f < 0) f = 0; printf "%.2f", f }')"
 }
 
+# Waits (at most QUIET_WAIT s) until other processes use less than QUIET_BELOW of the machine.
+wait_quiet() {
+  [[ "$QUIET_WAIT" -gt 0 ]] || return 0
+  local waited=0 busy
+  while :; do
+    load_begin
+    sleep 2
+    load_end
+    busy="$others"
+    if awk -v b="$busy" -v q="$QUIET_BELOW" 'BEGIN { exit !(b < q) }'; then return 0; fi
+    if [[ "$waited" -ge "$QUIET_WAIT" ]]; then
+      echo "  machine still busy ($busy of all cores) after ${waited} s: running anyway" >&2
+      return 0
+    fi
+    sleep 3
+    waited=$((waited + 5))
+  done
+}
+
 # LIGGGHTS/LAMMPS print "Loop time of T on P procs for N steps with M atoms" per run; the last one
 # is the timed run.
 dem_run() {  # $1 code, $2 binary, $3 input, $4 ranks, $5 rep
-  local log="$run_dir/$1_np$4_rep$5.log" others
+  local log="$run_dir/$1_np$4_rep$5.log"
+  wait_quiet
   load_begin
   (cd "$run_dir" && mpirun_np "$4" "$2" -in "$inputs/$3" -var nsteps "$NSTEPS" -var nwarm "$NWARM" \
     -log none >"$log" 2>&1) || { echo "error: $1 failed, see $log" >&2; tail -5 "$log" >&2; exit 1; }
@@ -124,7 +149,8 @@ dem_run() {  # $1 code, $2 binary, $3 input, $4 ranks, $5 rep
 }
 
 plb_run() {  # $1 binary, $2 label, $3 ranks, $4 rep
-  local log="$run_dir/$2_np$3_rep$4.log" others
+  local log="$run_dir/$2_np$3_rep$4.log"
+  wait_quiet
   load_begin
   (cd "$run_dir" && mpirun_np "$3" "$1" 3d "$PLB_N" "$PLB_STEPS" periodic >"$log" 2>&1) ||
     { echo "error: $2 failed, see $log" >&2; tail -5 "$log" >&2; exit 1; }
