@@ -46,6 +46,8 @@ TEST(Json, ArraysFromVectors) {
   const Json b = std::vector<std::string>{"x", "y"};
   EXPECT_EQ(a.dump(-1), "[0.5,1.5]");
   EXPECT_EQ(b.dump(-1), R"(["x","y"])");
+  const Json c = std::filesystem::path("out") / "run";
+  EXPECT_EQ(c.as_string(), "out/run");
 }
 
 TEST(Json, EscapesStrings) {

@@ -48,6 +48,9 @@ class Json {
   Json(const char* s) : type_(Type::string), str_(s) {}             // NOLINT
   Json(std::string s) : type_(Type::string), str_(std::move(s)) {}  // NOLINT
   Json(std::string_view s) : type_(Type::string), str_(s) {}        // NOLINT
+  /// A path is stored as its generic (forward-slash) string.
+  Json(const std::filesystem::path& p)  // NOLINT(google-explicit-constructor)
+      : type_(Type::string), str_(p.generic_string()) {}
 
   /// An array from a std::vector of anything a Json can be made of (numbers, strings, Json).
   template <class T>
