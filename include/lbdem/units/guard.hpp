@@ -21,14 +21,18 @@
 #include <cmath>
 
 #include "lbdem/core/error.hpp"
+#include "lbdem/lattice.hpp"
 
 namespace lbdem::units {
 
 /// Which collision family a tau is meant for (only BGK gets the tau < 0.51 warning).
 enum class Collision { bgk, trt, mrt };
 
-/// Lattice speed of sound squared: 1/3 for D2Q9, D3Q19 and D3Q27 alike.
+/// Lattice speed of sound squared: 1/3 for D2Q9, D3Q19 and D3Q27 alike, so the conversion does not
+/// depend on the lattice. A lattice with another c_s^2 would need Converter to take it.
 inline constexpr double cs2 = 1.0 / 3.0;
+static_assert(lattice::D2Q9::cs2 == cs2 && lattice::D3Q19::cs2 == cs2 && lattice::D3Q27::cs2 == cs2,
+              "units assumes c_s^2 = 1/3 for every lattice it converts for");
 
 struct GuardLimits {
   double tau_warn_bgk = 0.51;
