@@ -1,8 +1,11 @@
 #pragma once
 // io: command-line flags and exit codes, CSV time series, JSON summaries, VTK XML output
-// (.vti / .vtp / .pvd) and a reader for the files it writes.
+// (.vti / .vtp / .pvd) with a reader for the files it writes, binary checkpoints and progress
+// lines.
+#include "lbdem/io/checkpoint.hpp"
 #include "lbdem/io/cli.hpp"
 #include "lbdem/io/csv.hpp"
 #include "lbdem/io/json.hpp"
+#include "lbdem/io/progress.hpp"
 #include "lbdem/io/vtk.hpp"
 #include "lbdem/io/vtk_reader.hpp"
