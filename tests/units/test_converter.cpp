@@ -127,6 +127,10 @@ TEST(Converter, RefusesTauAtOneHalfAndMachAboveTheLimit) {
   EXPECT_EQ(error_of(in),
             "lbdem: relaxation time tau = 0.5 must be > 1/2 (lattice viscosity cs^2 (tau - 1/2) "
             "must be positive): raise u_lattice or the time step, or refine dx");
+  in.tau = -2.0;  // a negative tau is refused as such, not mistaken for "not given"
+  EXPECT_EQ(error_of(in),
+            "lbdem: relaxation time tau = -2 must be > 1/2 (lattice viscosity cs^2 (tau - 1/2) "
+            "must be positive): raise u_lattice or the time step, or refine dx");
   in.tau = 0.0;
   in.u_lattice = 0.3;
   EXPECT_EQ(error_of(in),

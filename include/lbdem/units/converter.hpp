@@ -73,7 +73,7 @@ class Converter {
     positive_or_unset(in.u_lattice, "u_lattice");
     positive_or_unset(in.mach, "mach");
     positive_or_unset(in.dt, "dt");
-    require(std::isfinite(in.tau) && in.tau >= 0.0, "tau = ", in.tau, " must be finite");
+    require(std::isfinite(in.tau), "tau = ", in.tau, " must be finite");
     require(std::isfinite(in.nu) && in.nu > 0.0, "kinematic viscosity nu = ", in.nu,
             " m^2/s must be > 0 (water: 1e-6)");
     require(std::isfinite(in.rho) && in.rho > 0.0, "fluid density rho = ", in.rho,
@@ -96,7 +96,7 @@ class Converter {
     std::vector<std::string> given;
     if (in.u_lattice > 0.0) given.emplace_back("u_lattice");
     if (in.mach > 0.0) given.emplace_back("mach");
-    if (in.tau > 0.0) given.emplace_back("tau");
+    if (in.tau != 0.0) given.emplace_back("tau");
     if (in.dt > 0.0) given.emplace_back("dt");
     if (given.size() != 1) {
       std::string list;
@@ -109,7 +109,7 @@ class Converter {
       require(in.velocity > 0.0, given[0], " needs the characteristic velocity");
       const double u_lat = in.u_lattice > 0.0 ? in.u_lattice : in.mach * std::sqrt(cs2);
       dt_ = u_lat * dx_ / in.velocity;
-    } else if (in.tau > 0.0) {
+    } else if (in.tau != 0.0) {
       check_tau(in.tau, in.collision);  // refuse before dividing by tau - 1/2
       dt_ = (in.tau - 0.5) * cs2 * dx_ * dx_ / in.nu;
     } else {
@@ -117,7 +117,7 @@ class Converter {
     }
     nu_lattice_ = in.nu * dt_ / (dx_ * dx_);
     tau_ = nu_lattice_ / cs2 + 0.5;
-    if (in.tau <= 0.0) check_tau(tau_, in.collision);
+    if (in.tau == 0.0) check_tau(tau_, in.collision);
     u_lattice_ = in.velocity * dt_ / dx_;
     if (in.velocity > 0.0) check_lattice_velocity(u_lattice_);
   }
