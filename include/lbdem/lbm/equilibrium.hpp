@@ -6,11 +6,12 @@
 // With Guo forcing the velocity is u = (sum_i f_i c_i + F/2)/rho.
 #include "lbdem/core/types.hpp"
 #include "lbdem/lattice/concept.hpp"
+#include "lbdem/lbm/unroll.hpp"
 
 namespace lbdem::lbm {
 
 template <lattice::Lattice L, Real T>
-inline T squared_speed(const T (&u)[L::D]) {
+LBDEM_LBM_INLINE T squared_speed(const T (&u)[L::D]) {
   T s = 0;
   for (int a = 0; a < L::D; ++a) s += u[a] * u[a];
   return s;
@@ -18,7 +19,7 @@ inline T squared_speed(const T (&u)[L::D]) {
 
 /// f_i^eq for velocity index i; usq = u.u (passed in because every i shares it).
 template <lattice::Lattice L, Real T>
-inline T equilibrium(int i, T rho, const T (&u)[L::D], T usq) {
+LBDEM_LBM_INLINE T equilibrium(int i, T rho, const T (&u)[L::D], T usq) {
   T cu = 0;
   for (int a = 0; a < L::D; ++a) cu += T(L::c[i][a]) * u[a];
   return T(L::w[i]) * rho * (T(1) + T(3) * cu + T(4.5) * cu * cu - T(1.5) * usq);
@@ -26,7 +27,7 @@ inline T equilibrium(int i, T rho, const T (&u)[L::D], T usq) {
 
 /// Guo source term S_i (without the (1 - omega/2) prefactor).
 template <lattice::Lattice L, Real T>
-inline T guo_source(int i, const T (&u)[L::D], const T (&F)[L::D]) {
+LBDEM_LBM_INLINE T guo_source(int i, const T (&u)[L::D], const T (&F)[L::D]) {
   T cu = 0;
   for (int a = 0; a < L::D; ++a) cu += T(L::c[i][a]) * u[a];
   T s = 0;

@@ -351,8 +351,8 @@ class Fluid {
                             });
   }
 
-  inline void update_cell(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t c,
-                          T omega) {
+  LBDEM_LBM_INLINE void update_cell(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q],
+                                    index_t c, T omega) {
     T f[Q];
     detail::unroll<Q>([&](auto i) { f[i] = base[ro[i] + c]; });
     T rho = 0;

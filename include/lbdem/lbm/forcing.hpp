@@ -10,13 +10,14 @@
 #include <concepts>
 
 #include "lbdem/core/types.hpp"
+#include "lbdem/lbm/unroll.hpp"
 
 namespace lbdem::lbm {
 
 struct NoForce {
   static constexpr bool active = false;
   template <Real T, int D>
-  void force(index_t /*cell*/, T (&F)[D]) const {
+  LBDEM_LBM_INLINE void force(index_t /*cell*/, T (&F)[D]) const {
     for (int a = 0; a < D; ++a) F[a] = 0;
   }
 };
@@ -25,7 +26,7 @@ template <Real T, int D>
 struct GuoForce {
   static constexpr bool active = true;
   std::array<T, D> value{};
-  void force(index_t /*cell*/, T (&F)[D]) const {
+  LBDEM_LBM_INLINE void force(index_t /*cell*/, T (&F)[D]) const {
     for (int a = 0; a < D; ++a) F[a] = value[static_cast<std::size_t>(a)];
   }
 };
@@ -35,7 +36,7 @@ struct GuoForceField {
   static constexpr bool active = true;
   std::array<T, D> value{};
   std::array<const T*, D> field{};  ///< field[a][cell]; may be null (then only `value`)
-  void force(index_t cell, T (&F)[D]) const {
+  LBDEM_LBM_INLINE void force(index_t cell, T (&F)[D]) const {
     for (int a = 0; a < D; ++a) {
       const auto s = static_cast<std::size_t>(a);
       F[a] = value[s] + (field[s] ? field[s][cell] : T(0));

@@ -5,12 +5,24 @@
 #include <type_traits>
 #include <utility>
 
+/// Forces inlining of the per-cell functions into the sweep: the inner x loop only vectorizes
+/// when the whole cell update is visible in it (g++ 12 does not inline it on its own).
+#if defined(__GNUC__) || defined(__clang__)
+#define LBDEM_LBM_INLINE inline __attribute__((always_inline))
+#else
+#define LBDEM_LBM_INLINE inline
+#endif
+
 namespace lbdem::lbm::detail {
 
+template <class F, int... I>
+LBDEM_LBM_INLINE void unroll_impl(F& f, std::integer_sequence<int, I...> /*unused*/) {
+  (f(std::integral_constant<int, I>{}), ...);
+}
+
 template <int N, class F>
-inline void unroll(F&& f) {
-  [&]<int... I>(std::integer_sequence<int, I...>) { (f(std::integral_constant<int, I>{}), ...); }
-  (std::make_integer_sequence<int, N>{});
+LBDEM_LBM_INLINE void unroll(F&& f) {
+  unroll_impl(f, std::make_integer_sequence<int, N>{});
 }
 
 }  // namespace lbdem::lbm::detail

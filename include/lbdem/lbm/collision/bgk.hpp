@@ -27,7 +27,8 @@ class BGK {
   [[nodiscard]] T omega() const { return omega_; }
 
   template <bool Forced>
-  void collide(T (&f)[L::Q], T rho, const T (&u)[L::D], const T (&F)[L::D], T omega) const {
+  LBDEM_LBM_INLINE void collide(T (&f)[L::Q], T rho, const T (&u)[L::D], const T (&F)[L::D],
+                                T omega) const {
     const T usq = squared_speed<L, T>(u);
     lbm::detail::unroll<L::Q>([&](auto i) {
       f[i] += omega * (equilibrium<L, T>(i, rho, u, usq) - f[i]);

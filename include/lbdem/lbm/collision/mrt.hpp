@@ -42,7 +42,8 @@ class MRT {
   [[nodiscard]] const Rates& rates() const { return rates_; }
 
   template <bool Forced>
-  void collide(T (&f)[L::Q], T rho, const T (&u)[L::D], const T (&F)[L::D], T omega) const {
+  LBDEM_LBM_INLINE void collide(T (&f)[L::Q], T rho, const T (&u)[L::D], const T (&F)[L::D],
+                                T omega) const {
     const T usq = squared_speed<L, T>(u);
     T neq[L::Q];
     T src[L::Q];

@@ -36,7 +36,8 @@ class Smagorinsky {
   [[nodiscard]] const Inner& inner() const { return inner_; }
 
   /// The effective relaxation time for this cell's populations.
-  [[nodiscard]] T effective_tau(const T (&f)[L::Q], T rho, const T (&u)[L::D], T tau0) const {
+  [[nodiscard]] LBDEM_LBM_INLINE T effective_tau(const T (&f)[L::Q], T rho, const T (&u)[L::D],
+                                                 T tau0) const {
     const T usq = squared_speed<L, T>(u);
     T pi[L::D][L::D] = {};
     lbm::detail::unroll<L::Q>([&](auto i) {
@@ -52,7 +53,8 @@ class Smagorinsky {
   }
 
   template <bool Forced>
-  void collide(T (&f)[L::Q], T rho, const T (&u)[L::D], const T (&F)[L::D], T omega) const {
+  LBDEM_LBM_INLINE void collide(T (&f)[L::Q], T rho, const T (&u)[L::D], const T (&F)[L::D],
+                                T omega) const {
     const T tau_eff = effective_tau(f, rho, u, T(1) / omega);
     inner_.template collide<Forced>(f, rho, u, F, T(1) / tau_eff);
   }

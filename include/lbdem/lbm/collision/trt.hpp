@@ -38,7 +38,8 @@ class TRT {
   [[nodiscard]] T lambda() const { return lambda_; }
 
   template <bool Forced>
-  void collide(T (&f)[L::Q], T rho, const T (&u)[L::D], const T (&F)[L::D], T omega) const {
+  LBDEM_LBM_INLINE void collide(T (&f)[L::Q], T rho, const T (&u)[L::D], const T (&F)[L::D],
+                                T omega) const {
     // An LES wrapper changes omega per cell; keep Lambda (and so the wall location) fixed.
     const T om = omega == omega_ ? omega_minus_ : minus_rate(omega);
     const T usq = squared_speed<L, T>(u);
@@ -63,7 +64,7 @@ class TRT {
   }
 
  private:
-  [[nodiscard]] T minus_rate(T omega_plus) const {
+  [[nodiscard]] LBDEM_LBM_INLINE T minus_rate(T omega_plus) const {
     return T(1) / (T(0.5) + lambda_ / (T(1) / omega_plus - T(0.5)));
   }
   T tau_;
