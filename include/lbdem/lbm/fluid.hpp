@@ -326,6 +326,12 @@ class Fluid {
                             });
   }
 
+  // clang reports operators it cannot vectorize under `omp simd` (e.g. the LES wrapper's sqrt)
+  // as a failed request: a missed optimization, not an error.
+#if defined(__clang__)
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wpass-failed"
+#endif
   /// One fused stream-collide sweep over all fluid runs.
   void sweep() {
     index_t rd[Q], wr[Q];
@@ -345,11 +351,16 @@ class Fluid {
                               if constexpr (Hook::active) {
                                 for (index_t c = b; c < e; ++c) update_cell(base, ro, wo, c, omega);
                               } else {
+// The x loop has no loop-carried dependence (each pattern writes only slots no other cell of the
+// sweep reads), which the compiler cannot prove through the shared base pointer.
 #pragma omp simd
                                 for (index_t c = b; c < e; ++c) update_cell(base, ro, wo, c, omega);
                               }
                             });
   }
+#if defined(__clang__)
+#pragma clang diagnostic pop
+#endif
 
   LBDEM_LBM_INLINE void update_cell(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q],
                                     index_t c, T omega) {

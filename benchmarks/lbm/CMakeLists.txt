@@ -1,0 +1,1 @@
+lbdem_add_benchmark(lbm_bench bench_lbm.cpp)
