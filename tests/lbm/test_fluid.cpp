@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "lbdem/lbm.hpp"
 #include "support.hpp"
@@ -227,6 +228,65 @@ TEST(Conservation, ClosedBoxMassDriftOver10kSteps) {
   EXPECT_LE(p_tg, 1e-12);
   EXPECT_LE(w_aa, 1e-12);
   EXPECT_LE(fl, 1e-3);  // recorded in docs/validation-lbm.md
+}
+
+// A coupling-style cell hook: in the strip x < 4 it replaces the post-collision populations by
+// the equilibrium at a solid velocity u_s (a partially saturated cell with B = 1) and records
+// the momentum it injected per cell, as a PSM scheme accumulates the hydrodynamic force.
+struct StripHook {
+  static constexpr bool active = true;
+  const Grid<2>* grid = nullptr;
+  std::vector<double>* injected = nullptr;  // per cell, x momentum added this step
+  std::vector<int>* calls = nullptr;
+  double us = 0.02;
+  void operator()(const CellContext<D2Q9, double>& c) const {
+    (*calls)[static_cast<std::size_t>(c.cell)] += 1;
+    if (grid->coords(c.cell)[0] >= 4) return;
+    const double u[2] = {us, 0.0};
+    const double usq = us * us;
+    double dj = 0;
+    for (int i = 0; i < 9; ++i) {
+      const double eq = equilibrium<D2Q9, double>(i, c.rho, u, usq);
+      dj += D2Q9::c[i][0] * (eq - c.f_post[i]);
+      c.f_post[i] = eq;
+    }
+    (*injected)[static_cast<std::size_t>(c.cell)] = dj;
+  }
+};
+
+TEST(CellHook, ReplacesPostCollisionPopulationsAndConservesTheMomentumBudget) {
+  Domain<2> d;
+  d.size = {16, 8, 1};
+  std::vector<double> injected;
+  std::vector<int> calls;
+  StripHook h;
+  Fluid<D2Q9, double, TRT<D2Q9, double>, AA, NoForce, StripHook> f(d, TRT<D2Q9, double>(0.7), {},
+                                                                   h);
+  f.hook().grid = &f.grid();
+  f.hook().injected = &injected;
+  f.hook().calls = &calls;
+  injected.assign(static_cast<std::size_t>(f.grid().padded_cells()), 0.0);
+  calls.assign(injected.size(), 0);
+  auto momentum = [&] {
+    double j = 0;
+    for (const auto& r : f.runs())
+      for (index_t c = r.begin; c < r.end; ++c) {
+        const auto m = f.macro(c);
+        j += m.rho * m.u[0];
+      }
+    return j;
+  };
+  for (int s = 0; s < 50; ++s) {
+    const double j0 = momentum();
+    std::fill(injected.begin(), injected.end(), 0.0);
+    f.step();
+    double sum = 0;
+    for (double v : injected) sum += v;
+    EXPECT_NEAR(momentum() - j0, sum, 1e-14) << "step " << s;  // collision conserves the rest
+  }
+  for (const auto& r : f.runs())
+    for (index_t c = r.begin; c < r.end; ++c) EXPECT_EQ(calls[static_cast<std::size_t>(c)], 50);
+  EXPECT_GT(f.velocity(8, 4)[0], 1e-4);  // the strip drags the fluid along
 }
 
 template <class Fn>

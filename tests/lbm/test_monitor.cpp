@@ -53,10 +53,11 @@ TEST(Monitor, StopsBGKOnLbmpysExtremeCavity) {
   const Outcome mrt = lbmpy_cavity(MRT<D2Q9, double>(0.500025));
   set_warning_handler(old);
   std::printf("[extreme] BGK: %s\n", bgk.stopped ? bgk.what.c_str() : "ran 1000 steps");
-  std::printf("[extreme] TRT: %s (max |u| %.4f)\n",
-              trt.stopped ? trt.what.c_str() : "ran 1000 steps", trt.max_speed);
-  std::printf("[extreme] MRT: %s (max |u| %.4f)\n",
-              mrt.stopped ? mrt.what.c_str() : "ran 1000 steps", mrt.max_speed);
+  for (const Outcome* o : {&trt, &mrt}) {
+    const std::string ran = "ran 1000 steps, max |u| " + std::to_string(o->max_speed);
+    std::printf("[extreme] %s: %s\n", o == &trt ? "TRT" : "MRT",
+                o->stopped ? o->what.c_str() : ran.c_str());
+  }
   ASSERT_TRUE(bgk.stopped);
   EXPECT_EQ(bgk.what.rfind("lbdem: run stopped at step ", 0), 0U) << bgk.what;
   EXPECT_NE(bgk.what.find(", cell ("), std::string::npos) << bgk.what;
