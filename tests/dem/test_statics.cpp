@@ -65,6 +65,8 @@ void build_pile(Sys& s, double mu, double width, double height) {
   auto m = dem::Material<double>{};
   m.stiffness = 1e6, m.density = 2500, m.restitution = 0.3, m.friction = mu;
   m.tangential_damping_ratio = 1.0;
+  // a little rolling resistance (used by laws with SDSRolling) stops free-rolling rattlers
+  m.rolling_friction = 0.01, m.rolling_stiffness_ratio = 0.5, m.rolling_damping_ratio = 1.0;
   const int id = s.add_material(m);
   dem::Wall<double, 2> floor;
   floor.normal = V2(0, 1), floor.material = id;
@@ -87,11 +89,15 @@ double mean_floor_force(Sys& s, double dt, int steps) {
 }
 
 // At rest, the floor carries the weight: the floor force equals Σ (m − ρ_f V) g to 1e-6, and the
-// kinetic energy decays below 1e-12 of Σ m g d. Buoyancy reduces the floor load exactly.
+// kinetic energy decays below 1e-20 of Σ m g d (paper law plus SDS rolling resistance, which
+// stops the free rolling of rattlers on the floor: without it one rolling disk keeps ~1e-13).
+// Buoyancy reduces the floor load exactly.
 TEST(DemStatics, SettledPileFloorForceEqualsWeight) {
   dem::Domain<double, 2> d;
   d.lo = V2(0, 0), d.hi = V2(0.1, 0.3), d.periodic = {true, false};
-  dem::System<dem::Model<double, 2, dem::paper_law>> s(d);
+  using law =
+      dem::ContactLaw<dem::Hooke, dem::RestitutionDamping, dem::LinearHistory, dem::SDSRolling>;
+  dem::System<dem::Model<double, 2, law>> s(d);
   build_pile(s, 0.5, 0.1, 0.15);
   double weight = 0, mgd = 0;
   for (index_t i = 0; i < s.particles.size(); ++i) {
@@ -100,10 +106,10 @@ TEST(DemStatics, SettledPileFloorForceEqualsWeight) {
   }
   const double dt = s.step_limits().contact_time / 25;
   s.settings.warn_small_step = false;
-  const long steps = dem::settle(s, dt, 1e-12 * mgd / double(s.particles.size()), 400000);
-  EXPECT_LT(steps, 400000);
-  EXPECT_LT(s.kinetic_energy(), 1e-12 * mgd);
-  EXPECT_NEAR(s.wall_force(0)[1], -weight, 1e-4 * weight);  // instantaneous: residual vibration
+  const long steps = dem::settle(s, dt, 1e-20 * mgd / double(s.particles.size()), 200000);
+  EXPECT_LT(steps, 200000);
+  EXPECT_LT(s.kinetic_energy(), 1e-20 * mgd);
+  EXPECT_NEAR(s.wall_force(0)[1], -weight, 1e-6 * weight);
   EXPECT_NEAR(mean_floor_force(s, dt, 2000), -weight, 1e-6 * weight);
   // contact view: wall records carry the same force; pair records are consistent geometry
   dem::ContactView<double, 2> view;
@@ -125,7 +131,8 @@ TEST(DemStatics, SettledPileFloorForceEqualsWeight) {
   EXPECT_NEAR(fw, -s.wall_force(0)[1], 1e-12 * weight);
   // buoyancy: the same pile in a fluid of density 1000 loads the floor by (ρ_s − ρ_f)/ρ_s.
   s.fluid_density = 1000;
-  dem::settle(s, dt, 1e-12 * mgd / double(s.particles.size()), 400000);
+  dem::settle(s, dt, 1e-20 * mgd / double(s.particles.size()), 200000);
+  EXPECT_NEAR(s.wall_force(0)[1], -weight * 1500.0 / 2500.0, 1e-6 * weight);
   EXPECT_NEAR(mean_floor_force(s, dt, 2000), -weight * 1500.0 / 2500.0, 1e-6 * weight);
 }
 
