@@ -13,3 +13,4 @@
 #include "lbdem/dem/time_step.hpp"
 #include "lbdem/dem/vector_ops.hpp"
 #include "lbdem/dem/wall.hpp"
+#include "lbdem/dem/column_collapse.hpp"

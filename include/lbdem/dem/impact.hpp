@@ -3,6 +3,7 @@
 // started just touching, run until the bodies separate. Used by the tests and examples/impact.
 #include <cmath>
 #include <optional>
+#include <vector>
 
 #include "lbdem/dem/system.hpp"
 
@@ -18,6 +19,7 @@ struct ImpactCase {
   Vec<T, 3> w1 = Vec<T, 3>::Zero(), w2 = Vec<T, 3>::Zero();
   T dt = T(1e-7);
   long max_steps = 10'000'000;
+  bool record = false;  ///< keep the time series of overlap and force on body 1
 };
 
 template <Real T>
@@ -26,6 +28,7 @@ struct ImpactResult {
   Vec<T, 3> v1, v2, w1, w2;  ///< after separation
   T m1 = 0, m2 = 0, i1 = 0, i2 = 0;
   long steps = 0;
+  std::vector<T> t, overlap, force;  ///< time series (if ImpactCase::record)
 };
 
 /// Body 1 sits above body 2 (centres on the z axis), touching at z = 0.
@@ -64,6 +67,10 @@ ImpactResult<T> run_impact(const ImpactCase<T>& c) {
     const T gap = c.wall ? s.particles.position(0)[2] - c.r1
                          : (s.particles.position(0) - s.particles.position(1)).norm() - c.r1 - c.r2;
     const T force = s.particles.force(0).norm();
+    if (c.record && (gap < 0 || touched)) {
+      r.t.push_back(s.time()), r.overlap.push_back(std::max(-gap, T(0)));
+      r.force.push_back(force);
+    }
     if (gap < 0) {
       touched = true;
       ++in_contact;

@@ -96,6 +96,20 @@ struct Particles {
     return body_volume<D>(radius[static_cast<std::size_t>(i)]);
   }
 
+  /// Removes the particles for which keep[i] is false, preserving the order of the others.
+  void compact(const std::vector<char>& keep) {
+    auto squeeze = [&](auto& a) {
+      std::size_t w = 0;
+      for (std::size_t r = 0; r < a.size(); ++r)
+        if (keep[r]) a[w++] = a[r];
+      a.resize(w);
+    };
+    for (int d = 0; d < D; ++d) squeeze(x[d]), squeeze(v[d]), squeeze(f[d]), squeeze(f_ext[d]);
+    for (int d = 0; d < rdim; ++d) squeeze(w[d]), squeeze(t[d]), squeeze(t_ext[d]);
+    squeeze(radius), squeeze(mass), squeeze(inertia), squeeze(inv_mass), squeeze(inv_inertia);
+    squeeze(material);
+  }
+
   /// Sets every external force and torque to zero (e.g. before a coupling writes new values).
   void clear_external() {
     for (auto& a : f_ext) std::fill(a.begin(), a.end(), T(0));

@@ -11,6 +11,7 @@
 // parallel, each pair writing its own slot); each particle then gathers its pairs through the
 // list and its transpose. Results do not depend on the thread count.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -107,6 +108,24 @@ class System {
     materials_.check_id(material);
     ready_ = false;
     return particles.add(x, v, radius, mass, material);
+  }
+
+  /// Removes every particle i with pred(i) true (e.g. trimming a settled column to its height).
+  /// Indices of the others shift down; contact histories are dropped and the list is rebuilt
+  /// at the next step. Returns the number removed.
+  template <class Pred>
+  index_t remove_particles_if(Pred&& pred) {
+    const index_t n = particles.size();
+    std::vector<char> keep(std::size_t(n), 1);
+    index_t removed = 0;
+    for (index_t i = 0; i < n; ++i)
+      if (pred(i)) keep[std::size_t(i)] = 0, ++removed;
+    if (removed == 0) return 0;
+    particles.compact(keep);
+    list_ = NeighborList<T, D>{};
+    ht_.clear(), hr_.clear(), pair_force_.clear();
+    ready_ = false;
+    return removed;
   }
 
   int add_wall(Wall<T, D> w) {
@@ -368,6 +387,8 @@ class System {
     for_each_contact([&](const ContactRecord<T, D>& r) { view.push(r); });
   }
 
+  /// Wall-clock seconds spent rebuilding the neighbour list (binning, list, history carry).
+  [[nodiscard]] double neighbor_seconds() const { return neighbor_seconds_; }
   /// Current Verlet skin (after initialize()).
   [[nodiscard]] T skin() const { return skin_; }
 
@@ -449,6 +470,7 @@ class System {
     return over != 0;
   }
   void rebuild() {
+    const auto clock0 = std::chrono::steady_clock::now();
     const index_t n = particles.size();
     // Wrap periodic axes into the box; the list uses minimum images from here on.
     for (int d = 0; d < D; ++d) {
@@ -476,6 +498,8 @@ class System {
     if constexpr (!Law::tangential_history) ht_.resize(np);  // unused scratch
     if constexpr (!Law::rolling_history) hr_.resize(np);
     (void)n;
+    neighbor_seconds_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
   }
 
   void compute_forces(T dt) {
@@ -595,6 +619,7 @@ class System {
   std::vector<ang> torque_i_, torque_j_;
   std::vector<vec> wall_force_, wall_ht_, wall_hr_;
   T skin_ = 0;
+  double neighbor_seconds_ = 0;
   T checked_dt_ = -1;
   T time_ = 0;
   long step_ = 0;
