@@ -420,3 +420,108 @@ TEST(BadInput, ClearErrorsNameTheValueAndTheRange) {
 }
 
 }  // namespace
+
+namespace {
+
+// --- convergence with RVE / kernel width (table in docs/validation-cg.md) ------------------------
+
+TEST(Convergence, PhiAndStressErrorsShrinkWithTheRveWidth) {
+  // φ(z) of a cubic lattice (a = 1, r = 0.45) in slabs of width h that are NOT whole lattice
+  // periods: the exact box error is the partial layer, ≤ φ0 a/h; centre binning counts whole
+  // layers or none, error ~ a/h with a larger constant; smooth kernels decay exponentially.
+  const double r = 0.45, phi0 = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const auto p = cubic_lattice(-8, 48, 1.0, r, 1.0);
+  const Contacts<3> none;
+  std::printf("  h/a   exact-box   centre-box   lucy(c=h)   [max |phi/phi0 - 1| over slabs]\n");
+  double prev_exact = 1;
+  for (double h : {1.3, 2.3, 4.3, 8.3, 16.3}) {
+    const int n = static_cast<int>(std::floor(32.0 / h));
+    const Point<3> lo{0, 0, 0.1}, hi{40, 40, 0.1 + n * h};
+    const auto e = run<Z>(p, none, lo, hi, h, Box{});
+    const auto c = run<Z>(p, none, lo, hi, h, Box{0, Box::Volume::centre});
+    const auto l = run<Z>(p, none, lo, hi, h, Lucy(h));
+    double we = 0, wc = 0, wl = 0;
+    for (index_t i = 0; i < e.n; ++i) {
+      we = std::max(we, std::abs(e("phi", i) / phi0 - 1));
+      wc = std::max(wc, std::abs(c("phi", i) / phi0 - 1));
+      wl = std::max(wl, std::abs(l("phi", i) / phi0 - 1));
+    }
+    std::printf("  %4.1f  %9.2e   %9.2e    %9.2e\n", h, we, wc, wl);
+    EXPECT_LE(we, 1.0 / h) << h;  // at most one partial layer per slab
+    EXPECT_LT(we, prev_exact) << h;
+    EXPECT_LE(we, wc + 1e-15) << h;  // exact volumes never do worse than centre binning here
+    prev_exact = we;
+  }
+  // Static column: σ_zz against the slab-mean weight (box) and P against the continuum weight
+  // (Lucy of cut-off c), interior only.
+  const cgtest::Column col;
+  std::printf("  h/d   box |szz - W|/(m g/d^2)   lucy(c=h) |P - W_lin|/(m g/d^2)\n");
+  const double unit = col.m * col.g;
+  double prev_box = 1e9;
+  for (double h : {0.7, 1.3, 2.3, 3.7}) {
+    const int n = static_cast<int>(std::floor(12.0 / h));
+    const auto b =
+        run<Z, Box, RheologyFields>(col.p, col.c, {0, 0, 0}, {3, 3, n * h}, h, Box{}, {}, 0b011);
+    const auto l =
+        run<Z, Lucy, RheologyFields>(col.p, col.c, {0, 0, 0}, {3, 3, 12}, 0.1, Lucy(h), {}, 0b011);
+    double wb = 0, wl = 0;
+    for (index_t k = 0; k < b.n; ++k)
+      wb = std::max(wb, std::abs(b("sc_zz", k) - col.slab_weight(h * k, h * (k + 1))) / unit);
+    for (index_t k = 0; k < l.n; ++k) {
+      const double z = 0.1 * (k + 0.5);
+      if (z < h + 0.5 || z > 11.5 - h) continue;
+      wl = std::max(wl, std::abs(l("P", k) - unit * (col.nz - z)) / unit);
+    }
+    std::printf("  %4.1f  %12.2e              %12.2e\n", h, wb, wl);
+    EXPECT_LE(wb, 3.0 / 8 * col.r / h + 1e-12) << h;  // the bound of the static test
+    EXPECT_LE(wb, prev_box + 1e-12) << h;
+    prev_box = wb;
+  }
+}
+
+// --- float particle data, 2D shear
+// ----------------------------------------------------------------
+
+TEST(RealTypes, FloatViewsGiveTheDoubleResultToFloatPrecision) {
+  const auto p = sheared_lattice(0.5, 0.1, 3);
+  std::array<std::vector<float>, 3> x, v;
+  std::vector<float> r, m;
+  for (index_t k = 0; k < p.size(); ++k) {
+    for (int a = 0; a < 3; ++a) {
+      x[static_cast<std::size_t>(a)].push_back(static_cast<float>(p.x[a][k]));
+      v[static_cast<std::size_t>(a)].push_back(static_cast<float>(p.v[a][k]));
+    }
+    r.push_back(static_cast<float>(p.r[static_cast<std::size_t>(k)]));
+    m.push_back(static_cast<float>(p.m[static_cast<std::size_t>(k)]));
+  }
+  ParticleView<float, 3> pf;
+  pf.n = p.size();
+  for (int a = 0; a < 3; ++a) {
+    pf.x.c[a] = {x[static_cast<std::size_t>(a)].data(), 1};
+    pf.v.c[a] = {v[static_cast<std::size_t>(a)].data(), 1};
+  }
+  pf.radius = {r.data(), 1};
+  pf.mass = {m.data(), 1};
+  CoarseGrain<float, 3, XYZ, Box> cgf({0.3, 0.3, 0.3}, {10.3, 10.3, 10.3}, 2.0);
+  const auto tf = cgf.compute(pf);
+  const auto td = run<XYZ>(p, Contacts<3>{}, {0.3, 0.3, 0.3}, {10.3, 10.3, 10.3}, 2.0, Box{});
+  for (const char* f : {"phi", "vx", "T", "gamma_dot"})
+    for (index_t i = 0; i < td.n; ++i)
+      EXPECT_NEAR(tf(f, i), td(f, i), 2e-6 * (std::abs(td(f, i)) + 1)) << f;
+}
+
+TEST(SimpleShear, DisksIn2D) {
+  Particles<2> d;
+  const double gd = 1.5;
+  for (int j = -2; j < 12; ++j)
+    for (int i = -2; i < 12; ++i) d.add({i + 0.5, j + 0.5}, {gd * (j + 0.5), 0}, 0.45, 1.0);
+  CoarseGrain<double, 2, XY2, Box, RheologyFields> cg({0.3, 0.3}, {8.3, 8.3}, 2.0);
+  const auto t = cg.compute(d.view());
+  for (index_t i = 0; i < t.n; ++i) {
+    EXPECT_NEAR(t("gamma_dot", i), gd, 1e-12);
+    EXPECT_NEAR(t("T", i), 0.0, 1e-13);
+    EXPECT_NEAR(t("phi", i), std::numbers::pi * 0.45 * 0.45, 1e-14);
+  }
+}
+
+}  // namespace
