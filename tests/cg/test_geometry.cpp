@@ -61,6 +61,28 @@ TEST(SphereCornerVolume, ExactSymmetricCases) {
   EXPECT_NEAR(geom::sphere_corner_volume(r, 9, a, 9), pi * hc * hc * (3 * r - hc) / 3, 1e-15);
 }
 
+TEST(SphereCornerVolume, TwoPlaneClosedFormMatches30DigitQuadrature) {
+  // Reference values: mpmath 1.3 quad (30 digits) of the circular-segment area over z, split at
+  // the tangency points z = ±sqrt(1 - b²) (computed once, when this test was written).
+  const std::array<std::array<double, 3>, 9> ref{{{-0.00378186, -0.852416, 0.032135216225358856758},
+                                                  {-0.0855904, -0.138603, 0.72037874793708866336},
+                                                  {0.3, 0.2, 1.9316270190438656787},
+                                                  {0, 0, 1.0471975511965977462},
+                                                  {0.95, -0.9, 0.030368728984701321385},
+                                                  {-0.7, 0.999, 0.25446900494077332347},
+                                                  {0.5, 0.5, 2.9425771076014513391},
+                                                  {-0.999, 0.1, 3.1405454560386022185e-6},
+                                                  {1e-9, 0.3, 1.5042992844555833877}}};
+  for (const auto& [b, c, v] : ref) {
+    EXPECT_NEAR(geom::unit_sphere_two_plane_volume(b, c), v, 2e-15 * std::max(1.0, v))
+        << b << " " << c;
+    // Through the general entry point, scaled, in every argument order.
+    const double r = 0.37, s = r * r * r;
+    EXPECT_NEAR(geom::sphere_corner_volume(r, r * b, r * c, 5), s * v, 4e-15 * s);
+    EXPECT_NEAR(geom::sphere_corner_volume(r, 5, r * c, r * b), s * v, 4e-15 * s);
+  }
+}
+
 TEST(SphereCornerVolume, ComplementIdentitiesHoldToQuadratureAccuracy) {
   // C(a,b,c) + C(-a,b,c) = C(∞,b,c) and C(∞,b,c) + C(∞,-b,c) = C(∞,∞,c): different breakpoint
   // structures on each side, so these check the quadrature, not just symmetry.

@@ -40,7 +40,8 @@ inline double half_chord_integral(double r, double y) {
   y = std::clamp(y, -r, r);
   // (r - y)(r + y), not r² - y²: exactly 0 at y = ±r even when the compiler contracts to FMA.
   const double s = std::sqrt(std::max(0.0, (r - y) * (r + y)));
-  return 0.5 * (y * s + r * r * (std::asin(std::clamp(y / r, -1.0, 1.0)) + 0.5 * std::numbers::pi));
+  // asin(y/r) as atan2(y, s): accurate near y = ±r.
+  return 0.5 * (y * s + r * r * (std::atan2(y, s) + 0.5 * std::numbers::pi));
 }
 
 /// Area of the disk of radius r centred at the origin inside {y < b, z < c}. Closed form.
@@ -57,6 +58,34 @@ inline double disk_corner_area(double r, double b, double c) {
   if (bb > yc) outer += chord - half_chord_integral(r, yc);
   const double sgn = c > 0 ? 1.0 : (c < 0 ? -1.0 : 0.0);
   return chord + c * inner + sgn * outer;
+}
+
+/// Volume of the unit sphere inside {y < b, z < c} (|b| < 1, c <= 1): closed form. Slices z
+/// carry the circular segment A = ρ² acos(-b/ρ) + b sqrt(ρ² - b²), ρ² = 1 - z², for |z| < k =
+/// sqrt(1 - b²) (else the whole disk for b > 0, nothing for b < 0); its antiderivative (by parts)
+///   Φ(z) = (z - z³/3) acos(-b/ρ) + b (k² + 2)/3 asin(z/k) + (2/3) b z sqrt(k² - z²)
+///          - (2/3) atan(b z / sqrt(k² - z²))
+/// (checked against 30-digit quadrature in tests/cg/test_geometry.cpp).
+inline double unit_sphere_two_plane_volume(double b, double c) {
+  const double pi = std::numbers::pi;
+  const double k = std::sqrt((1 - b) * (1 + b));
+  const auto phi = [&](double z) {
+    z = std::clamp(z, -k, k);
+    // s = sqrt(ρ² - b²) from (k - z)(k + z): acos(-b/ρ) = atan2(s, -b) and asin(z/k) =
+    // atan2(z, s) stay accurate at the tangency z = ±k, where acos/asin lose half the digits.
+    const double s = std::sqrt(std::max(0.0, (k - z) * (k + z)));
+    const double ac = b == 0 ? 0.5 * pi : std::atan2(s, -b);  // atan2(0, -0) would give π
+    return (z - z * z * z / 3) * ac + b * (k * k + 2) / 3 * std::atan2(z, s) +
+           2.0 / 3.0 * b * z * s - 2.0 / 3.0 * std::atan2(b * z, s);
+  };
+  const auto disk = [&](double z0, double z1) {  // ∫ π (1 - z²) over [z0, z1] if b > 0
+    if (b <= 0 || z1 <= z0) return 0.0;
+    return pi * ((z1 - z1 * z1 * z1 / 3) - (z0 - z0 * z0 * z0 / 3));
+  };
+  double v = disk(-1, std::min(c, -k));
+  if (c > -k) v += phi(c) - phi(-k);
+  if (c > k) v += disk(k, c);
+  return v;
 }
 
 /// Volume of the sphere of radius r centred at the origin inside {x < a, y < b, z < c}.
@@ -76,6 +105,7 @@ inline double sphere_corner_volume(double r, double a, double b, double c) {
   // a cut along that axis is rarely needed.
   if (a < b) std::swap(a, b);
   if (a < c) std::swap(a, c);
+  if (cut == 2) return r * r * r * unit_sphere_two_plane_volume(b / r, c / r);
   // Slices x = r sin θ (so the slice radius r cos θ is analytic in θ), split at the breakpoints:
   // where the slice circle touches the line y = b or z = c (the area then has a (θ - θ0)^(3/2)
   // term: that end of the piece is graded by a square map) or passes through the corner (b, c)
