@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "lbdem/cg.hpp"
@@ -13,6 +15,8 @@
 #include "lbdem/cg/output.hpp"
 #include "lbdem/cg/phase.hpp"
 #include "lbdem/cg/snapshot.hpp"
+#include "lbdem/io/json.hpp"
+#include "lbdem/io/vtk.hpp"
 #include "options.hpp"
 
 namespace lbdem_cg {
@@ -104,11 +108,15 @@ int run_series(const Options& o, const Kernel& kernel) {
     }
     params.G_Y = gy;
     engine.set_params(params);
-    std::fprintf(stderr, "lbdem-cg: G_Y %s = %.4g (phi0 = %.4f, tolerance %.4g)\n",
-                 found ? "estimated" : "not found, set to the largest G seen", gy, phi0, o.phi_tol);
+    std::fprintf(
+        stderr, "lbdem-cg: G_Y %s = %.4g (phi0 = %.4f, tolerance %.4g)\n",
+        found ? "estimated" : "not found (phi never left phi0), set to min(largest G, G_0)", gy,
+        phi0, o.phi_tol);
   }
 
   // Pass 2: fields per snapshot, time average over the window, samples for the fits.
+  std::optional<lbdem::io::PvdWriter> pvd;
+  if (o.vti) pvd.emplace(o.out + "/fields.pvd");
   cg::FieldCsv<D> csv(o.out + "/fields.csv", engine.grid());
   cg::FieldAverage avg;
   std::vector<double> Gs, mus, phis;
@@ -122,6 +130,7 @@ int run_series(const Options& o, const Kernel& kernel) {
       char name[64];
       std::snprintf(name, sizeof name, "/fields_%05zu.vti", s);
       cg::write_vti(o.out + name, engine.grid(), t);
+      pvd->add(series[s].t, o.out + name);
     }
     if (!in_window(series[s].t)) continue;
     avg.add(t);
@@ -151,6 +160,20 @@ int run_series(const Options& o, const Kernel& kernel) {
   fits << "fraction_solid," << states[0] / total << ",0," << states[0] << '\n'
        << "fraction_creeping," << states[1] / total << ",0," << states[1] << '\n'
        << "fraction_fluid," << states[2] / total << ",0," << states[2] << '\n';
+  namespace io = lbdem::io;
+  io::Json summary = io::Json::object();
+  summary["inputs"] = o.inputs;
+  io::Json res = io::Json::object();
+  res["snapshots"] = static_cast<long long>(series.size());
+  res["snapshots_averaged"] = static_cast<long long>(avg.samples());
+  res["rves"] = static_cast<long long>(engine.grid().size());
+  res["kernel"] = Kernel::name;
+  res["G_Y"] = params.G_Y;
+  res["G_0"] = params.G_0;
+  res["samples_with_G"] = static_cast<long long>(Gs.size());
+  res["fraction_solid"] = states[0] / total;
+  res["fraction_creeping"] = states[1] / total;
+  res["fraction_fluid"] = states[2] / total;
   try {
     const auto fm = cg::fit_g_law(Gs, mus, params.G_0);
     const auto fp = cg::fit_g_law(Gs, phis, params.G_0);
@@ -158,12 +181,26 @@ int run_series(const Options& o, const Kernel& kernel) {
          << "a," << fm.k << ',' << fm.se_k << ',' << fm.n << '\n'
          << "phi_c," << fp.c << ',' << fp.se_c << ',' << fp.n << '\n'
          << "b," << -fp.k << ',' << fp.se_k << ',' << fp.n << '\n';
+    const std::tuple<const char*, double, double> named[] = {{"mu_c", fm.c, fm.se_c},
+                                                             {"a", fm.k, fm.se_k},
+                                                             {"phi_c", fp.c, fp.se_c},
+                                                             {"b", -fp.k, fp.se_k}};
+    for (const auto& [name, v, se] : named) {
+      res[name] = v;
+      res[std::string(name) + "_stderr"] = se;
+    }
+    res["fit_samples"] = static_cast<long long>(fm.n);
   } catch (const lbdem::InputError& e) {
     std::fprintf(stderr, "lbdem-cg: no G-law fit: %s\n", e.what());
+    res["fit"] = std::string("none: ") + e.what();
   }
-  std::fprintf(
-      stderr, "lbdem-cg: %zu snapshots, %lld RVEs, %s kernel -> %s/{fields,mean,stderr,fits}.csv\n",
-      series.size(), static_cast<long long>(engine.grid().size()), Kernel::name, o.out.c_str());
+  summary["results"] = res;
+  io::write_json(o.out + "/summary.json", summary);
+  std::fprintf(stderr,
+               "lbdem-cg: %zu snapshots, %lld RVEs, %s kernel -> %s/{fields,mean,stderr,fits}.csv, "
+               "summary.json\n",
+               series.size(), static_cast<long long>(engine.grid().size()), Kernel::name,
+               o.out.c_str());
   return 0;
 }
 

@@ -3,51 +3,14 @@
 // errors, and the G-rheology fits. See docs/guide-cg.md.
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <string>
 
 #include "lbdem/core/error.hpp"
+#include "lbdem/io/cli.hpp"
 #include "options.hpp"
 
 namespace lbdem_cg {
-
-namespace {
-const char* usage = R"(lbdem-cg: coarse-grain particle/contact snapshots into continuum rheology
-
-input (one of):
-  --series FILE        series index CSV: t,particles[,contacts] (paths relative to it)
-  --particles FILE     one particles CSV (with --contacts FILE)
-  --contacts FILE      contacts CSV for --particles
-grid and kernel:
-  --dim N              2 (disks) or 3 (spheres)                          [3]
-  --coords C           resolved axes: xyz, xy, xz, z, x, bulk (3D); xy, x, y, bulk (2D) [xz]
-  --kernel K           box (exact volume), box-centre, lucy, gauss       [box]
-  --cell H             RVE / grid cell size                              [0.9]
-  --stencil S          box: RVE = (2S+1) cells per resolved axis         [0]
-  --width W            lucy: cut-off radius; gauss: standard deviation   [= cell]
-  --cutoff C           gauss: cut-off in widths                          [3]
-  --line-points N      smooth kernels: points per contact line           [4]
-  --lo X,Y[,Z]         domain corner (default: particle bounding box)
-  --hi X,Y[,Z]         domain corner
-  --periodic AXES      periodic axes, e.g. y or xy
-rheology:
-  --eta-f V            fluid viscosity (0: dry)                          [0]
-  --rho-s V            grain density (0: from the data)                  [0]
-  --d V                grain diameter (0: RVE mean)                      [0]
-  --GY V               yield G_Y (default: estimated where phi leaves phi0)
-  --G0 V               fluid-like threshold G_0                          [0.002]
-  --phi0 V             initial phi for the G_Y estimate (default: first snapshot mean)
-  --phi-tol V          departure from phi0 that marks yielding           [0.005]
-  --raw-temperature    fluctuations about the RVE mean only (no mean-shear removal)
-averaging and output:
-  --t-start T          averaging window start                            [first]
-  --t-end T            averaging window end                              [last]
-  --out DIR            output folder                                     [out/cg]
-  --vti                also write one .vti per snapshot
-  --help               this text
-)";
-}  // namespace
 
 std::vector<double> parse_list(const std::string& flag, const std::string& s, int n) {
   std::vector<double> v;
@@ -71,63 +34,54 @@ std::vector<double> parse_list(const std::string& flag, const std::string& s, in
   return v;
 }
 
-bool parse(int argc, char** argv, Options& o) {
-  std::map<std::string, std::string*> strings{{"--series", &o.series},
-                                              {"--particles", &o.particles},
-                                              {"--contacts", &o.contacts},
-                                              {"--out", &o.out},
-                                              {"--coords", &o.coords},
-                                              {"--kernel", &o.kernel},
-                                              {"--periodic", &o.periodic},
-                                              {"--lo", &o.lo},
-                                              {"--hi", &o.hi}};
-  std::map<std::string, double*> reals{
-      {"--cell", &o.cell},       {"--width", &o.width},     {"--cutoff", &o.cutoff},
-      {"--eta-f", &o.eta_f},     {"--rho-s", &o.rho_s},     {"--d", &o.d},
-      {"--GY", &o.G_Y},          {"--G0", &o.G_0},          {"--phi0", &o.phi0},
-      {"--phi-tol", &o.phi_tol}, {"--t-start", &o.t_start}, {"--t-end", &o.t_end}};
-  std::map<std::string, int*> ints{
-      {"--dim", &o.dim}, {"--stencil", &o.stencil}, {"--line-points", &o.line_points}};
-  std::map<std::string, bool*> flags{{"--vti", &o.vti}, {"--raw-temperature", &o.raw_temperature}};
-  for (int k = 1; k < argc; ++k) {
-    const std::string a = argv[k];
-    if (a == "--help" || a == "-h") {
-      std::fputs(usage, stdout);
-      return false;
-    }
-    if (auto f = flags.find(a); f != flags.end()) {
-      *f->second = true;
-      continue;
-    }
-    const bool known = strings.count(a) || reals.count(a) || ints.count(a);
-    lbdem::require(known, "lbdem-cg: unknown flag '", a, "' (see --help)");
-    lbdem::require(k + 1 < argc, "lbdem-cg: ", a, " needs a value");
-    const std::string v = argv[++k];
-    if (auto s = strings.find(a); s != strings.end()) {
-      *s->second = v;
-      continue;
-    }
-    std::size_t used = 0;
-    bool ok = true;
-    double x = 0;
-    try {
-      x = std::stod(v, &used);
-    } catch (const std::exception&) {
-      ok = false;
-    }
-    lbdem::require(ok && used == v.size(), "lbdem-cg: ", a, " '", v, "' is not a number");
-    if (auto r = reals.find(a); r != reals.end()) {
-      *r->second = x;
-    } else {
-      lbdem::require(x == static_cast<int>(x), "lbdem-cg: ", a, " '", v, "' must be an integer");
-      *ints[a] = static_cast<int>(x);
-    }
-  }
+lbdem::io::CommandLine command_line(Options& o) {
+  lbdem::io::CommandLine cli(
+      "lbdem-cg",
+      "Coarse-grains particle/contact snapshots (CSV, docs/guide-cg.md) into continuum fields per "
+      "RVE, their time average with standard errors, and the G-rheology fits "
+      "mu = mu_c (1 + a G^1/2), phi = phi_c (1 - b G^1/2).");
+  cli.option("--series", o.series,
+             "series index CSV: t,particles[,contacts] (paths relative to it)")
+      .option("--particles", o.particles, "one particles CSV (instead of --series)")
+      .option("--contacts", o.contacts, "contacts CSV for --particles")
+      .option("--dim", o.dim, "2 (disks) or 3 (spheres)")
+      .choice("--coords", o.coords, {"xyz", "xy", "xz", "yz", "x", "y", "z", "bulk"},
+              "resolved axes: xyz, xz, xy, yz, x, y, z, bulk (3D); xy, x, y, bulk (2D)")
+      .choice("--kernel", o.kernel, {"box", "box-centre", "lucy", "gauss"},
+              "box: exact volumes; box-centre: whole particle in its centre's cell; lucy; gauss")
+      .option("--cell", o.cell, "RVE / grid cell size")
+      .option("--stencil", o.stencil, "box: RVE = (2S+1) cells per resolved axis")
+      .option("--width", o.width, "lucy: cut-off radius; gauss: standard deviation (0: = cell)")
+      .option("--cutoff", o.cutoff, "gauss: cut-off in widths")
+      .option("--line-points", o.line_points, "smooth kernels: Gauss points per contact line")
+      .option("--lo", o.lo, "domain corner X,Y[,Z] (empty: particle bounding box)")
+      .option("--hi", o.hi, "domain corner X,Y[,Z] (empty: particle bounding box)")
+      .option("--periodic", o.periodic, "periodic axes, e.g. y or xy")
+      .option("--eta-f", o.eta_f, "fluid viscosity (0: dry grains)")
+      .option("--rho-s", o.rho_s, "grain density (0: from the data)")
+      .option("--d", o.d, "grain diameter (0: the RVE mean)")
+      .option("--GY", o.G_Y, "yield G_Y (negative: estimated where phi leaves phi0)")
+      .option("--G0", o.G_0, "fluid-like threshold G_0")
+      .option("--phi0", o.phi0, "initial phi for the G_Y estimate (negative: first snapshot mean)")
+      .option("--phi-tol", o.phi_tol, "departure from phi0 that marks yielding")
+      .option("--raw-temperature", o.raw_temperature,
+              "fluctuations about the RVE mean only (no mean-shear removal)")
+      .option("--t-start", o.t_start, "averaging window start")
+      .option("--t-end", o.t_end, "averaging window end")
+      .option("--out", o.out, "output folder")
+      .option("--vti", o.vti, "also write one .vti per snapshot and a .pvd series");
+  return cli;
+}
+
+bool parse(int argc, char** argv, Options& o, lbdem::io::Json* inputs) {
+  auto cli = command_line(o);
+  if (!cli.parse(argc, argv)) return false;
   lbdem::require(!o.series.empty() || !o.particles.empty(),
                  "lbdem-cg: give --series FILE or --particles FILE (see --help)");
   lbdem::require(o.series.empty() || o.particles.empty(),
                  "lbdem-cg: --series and --particles exclude each other");
   lbdem::require(o.dim == 2 || o.dim == 3, "lbdem-cg: --dim ", o.dim, " must be 2 or 3");
+  if (inputs != nullptr) *inputs = cli.to_json();
   return true;
 }
 
@@ -136,7 +90,7 @@ bool parse(int argc, char** argv, Options& o) {
 int main(int argc, char** argv) {
   try {
     lbdem_cg::Options o;
-    if (!lbdem_cg::parse(argc, argv, o)) return 0;
+    if (!lbdem_cg::parse(argc, argv, o, &o.inputs)) return 0;
     return o.dim == 2 ? lbdem_cg::run2d(o) : lbdem_cg::run3d(o);
   } catch (const std::exception& e) {
     std::cerr << e.what() << '\n';

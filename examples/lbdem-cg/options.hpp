@@ -1,9 +1,10 @@
 #pragma once
-// Options of lbdem-cg and the (small) command-line parser. The parser is kept local and minimal
-// until lbdem::io::CommandLine lands; the flags and their meaning stay the same.
+// Options of lbdem-cg (parsed by lbdem::io::CommandLine in main.cpp).
 #include <array>
 #include <string>
 #include <vector>
+
+#include "lbdem/io/json.hpp"
 
 namespace lbdem_cg {
 
@@ -17,10 +18,11 @@ struct Options {
   double eta_f = 0, rho_s = 0, d = 0, G_Y = -1, G_0 = 0.002, phi0 = -1, phi_tol = 0.005;
   double t_start = -1e300, t_end = 1e300;
   bool vti = false, raw_temperature = false;
+  lbdem::io::Json inputs;  ///< every option's value, for summary.json
 };
 
 /// Parses argv; returns false after printing --help. Throws lbdem::InputError on bad input.
-bool parse(int argc, char** argv, Options& o);
+bool parse(int argc, char** argv, Options& o, lbdem::io::Json* inputs);
 
 std::vector<double> parse_list(const std::string& flag, const std::string& s, int n);
 

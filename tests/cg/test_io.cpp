@@ -138,7 +138,7 @@ TEST(Output, CsvHasAHeaderAndOneRowPerRveAndVtiIsImageData) {
   write_vti((d / "f.vti").string(), cg.grid(), t);
   std::stringstream vti;
   vti << std::ifstream(d / "f.vti").rdbuf();
-  EXPECT_NE(vti.str().find("WholeExtent=\"0 1 0 1 0 6\""), std::string::npos);
+  EXPECT_NE(vti.str().find("WholeExtent=\"0 0 0 0 0 6\""), std::string::npos) << vti.str().substr(0, 400);
   EXPECT_NE(vti.str().find("Name=\"mu\""), std::string::npos);
   EXPECT_EQ(vti.str().find("nan"), std::string::npos);
 }
@@ -173,7 +173,7 @@ TEST(Tool, RunsASeriesAndWritesFieldsAveragesAndFits) {
                  d / "log.txt"),
             0)
       << slurp(d / "log.txt");
-  for (const char* f : {"fields.csv", "mean.csv", "stderr.csv", "fits.csv"})
+  for (const char* f : {"fields.csv", "mean.csv", "stderr.csv", "fits.csv", "summary.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   // mean.csv: pressure = weight above the slab centre (the column's static stresses).
   std::ifstream in(out / "mean.csv");
@@ -202,13 +202,14 @@ TEST(Tool, RunsASeriesAndWritesFieldsAveragesAndFits) {
 TEST(Tool, HelpAndBadInputGiveClearMessages) {
   const auto d = scratch("toolerr");
   EXPECT_EQ(tool("--help", d / "h.txt"), 0);
-  EXPECT_NE(slurp(d / "h.txt").find("--series FILE"), std::string::npos);
+  EXPECT_NE(slurp(d / "h.txt").find("--series"), std::string::npos);
   EXPECT_EQ(tool("--bogus 1", d / "e1.txt"), 2);
-  EXPECT_NE(slurp(d / "e1.txt").find("unknown flag '--bogus'"), std::string::npos);
+  EXPECT_NE(slurp(d / "e1.txt").find("unknown option '--bogus'"), std::string::npos);
   EXPECT_EQ(tool("--particles " + (d / "none.csv").string(), d / "e2.txt"), 2);
   EXPECT_NE(slurp(d / "e2.txt").find("cannot open"), std::string::npos);
   EXPECT_EQ(tool("--particles x.csv --cell abc", d / "e3.txt"), 2);
-  EXPECT_NE(slurp(d / "e3.txt").find("--cell 'abc' is not a number"), std::string::npos);
+  EXPECT_NE(slurp(d / "e3.txt").find("option '--cell': invalid value 'abc': expected a number"),
+            std::string::npos);
   EXPECT_EQ(tool("--particles x.csv --dim 4", d / "e4.txt"), 2);
   EXPECT_NE(slurp(d / "e4.txt").find("--dim 4 must be 2 or 3"), std::string::npos);
 }

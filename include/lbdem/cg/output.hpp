@@ -1,15 +1,19 @@
 #pragma once
-// Output of CG fields: CSV (one row per RVE per snapshot, header row) and VTK image data (.vti,
-// cell data on the RVE grid). A thin layer kept separate so that it can move onto lbdem::io.
+// Output of CG fields through lbdem::io: CSV (one row per RVE per snapshot, header row) and VTK
+// image data (.vti, one cell per RVE, physical units). This is the one cg header that uses
+// lbdem::io; the umbrella cg.hpp does not include it, so the module itself needs core only.
 // Undefined values are written as 0 with the RVE's `flags` word (bits of cg::Undefined) next to
-// them; averaged tables carry per-value definedness, written as a `defined_<field>` 0/1 column
-// only where some value is missing.
-#include <cstdint>
-#include <fstream>
+// them; averaged tables carry per-value definedness, written as `defined_<field>` 0/1 columns.
+#include <array>
+#include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "lbdem/cg/grid.hpp"
 #include "lbdem/cg/table.hpp"
+#include "lbdem/io/csv.hpp"
+#include "lbdem/io/vtk.hpp"
 
 namespace lbdem::cg {
 
@@ -17,69 +21,71 @@ namespace lbdem::cg {
 template <int D>
 class FieldCsv {
  public:
-  FieldCsv(const std::string& path, const Grid<D>& grid) : out_(path), grid_(grid) {
-    require(out_.good(), "cg: cannot write '", path, "'");
-    out_.precision(12);
-  }
+  FieldCsv(std::filesystem::path path, const Grid<D>& grid) : path_(std::move(path)), grid_(grid) {}
 
   void write(double t, const FieldTable& table) {
     require(table.n == grid_.size(), "cg::FieldCsv: table has ", table.n, " RVEs, the grid ",
             grid_.size());
     const bool per_value = !table.missing.empty();
     const char* ax = "xyz";
-    if (!header_) {
-      out_ << "t";
-      for (int a = 0; a < D; ++a) out_ << ",i" << ax[a];
-      for (int a = 0; a < D; ++a) out_ << ',' << ax[a];
-      out_ << ",flags";
-      for (const auto& n : table.names) out_ << ',' << n;
+    if (!csv_) {
+      std::vector<std::string> header{"t"};
+      for (int a = 0; a < D; ++a) header.push_back(std::string("i") + ax[a]);
+      for (int a = 0; a < D; ++a) header.emplace_back(1, ax[a]);
+      header.emplace_back("flags");
+      for (const auto& n : table.names) header.push_back(n);
       if (per_value)
-        for (const auto& n : table.names) out_ << ",defined_" << n;
-      out_ << '\n';
-      header_ = true;
+        for (const auto& n : table.names) header.push_back("defined_" + n);
+      columns_ = table.names;
+      csv_.emplace(path_, std::move(header));
     }
+    require(table.names == columns_, "cg::FieldCsv: ", path_.string(),
+            ": the fields differ from the first table written");
+    std::vector<double> row;
     for (index_t c = 0; c < table.n; ++c) {
+      row.clear();
       const auto ijk = grid_.cell(c);
-      out_ << t;
-      for (int a = 0; a < D; ++a) out_ << ',' << ijk[a];
-      for (int a = 0; a < D; ++a) out_ << ',' << grid_.centre(a, ijk[a]);
-      out_ << ',' << table.flags[c];
-      for (index_t k = 0; k < table.columns(); ++k) out_ << ',' << table.at(k, c);
+      row.push_back(t);
+      for (int a = 0; a < D; ++a) row.push_back(static_cast<double>(ijk[a]));
+      for (int a = 0; a < D; ++a) row.push_back(grid_.centre(a, ijk[a]));
+      row.push_back(static_cast<double>(table.flags[c]));
+      for (index_t k = 0; k < table.columns(); ++k) row.push_back(table.at(k, c));
       if (per_value)
-        for (index_t k = 0; k < table.columns(); ++k) out_ << ',' << (table.defined(k, c) ? 1 : 0);
-      out_ << '\n';
+        for (index_t k = 0; k < table.columns(); ++k) row.push_back(table.defined(k, c) ? 1 : 0);
+      csv_->row(row);
     }
   }
 
  private:
-  std::ofstream out_;
+  std::filesystem::path path_;
   Grid<D> grid_;
-  bool header_ = false;
+  std::optional<io::CsvWriter> csv_;
+  std::vector<std::string> columns_;
 };
 
-/// .vti with one cell per RVE (unresolved axes: one cell across the domain), physical units.
+/// .vti with one cell per RVE (an unresolved axis is one cell across the domain): every field as
+/// a cell scalar, the velocity also as a vector, and the flags as UInt32.
 template <int D>
-void write_vti(const std::string& path, const Grid<D>& g, const FieldTable& table) {
-  std::ofstream out(path);
-  require(out.good(), "cg: cannot write '", path, "'");
-  out.precision(12);
-  const index_t nz = D == 3 ? g.n[2] : 1;
-  const double oz = D == 3 ? g.lo[2] : 0, hz = D == 3 ? g.h[2] : 1;
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" "
-         "byte_order=\"LittleEndian\">\n"
-      << "<ImageData WholeExtent=\"0 " << g.n[0] << " 0 " << g.n[1] << " 0 " << nz << "\" Origin=\""
-      << g.lo[0] << ' ' << g.lo[1] << ' ' << oz << "\" Spacing=\"" << g.h[0] << ' ' << g.h[1] << ' '
-      << hz << "\">\n"
-      << "<Piece Extent=\"0 " << g.n[0] << " 0 " << g.n[1] << " 0 " << nz << "\">\n<CellData>\n";
-  out << "<DataArray type=\"UInt32\" Name=\"flags\" format=\"ascii\">\n";
-  for (index_t c = 0; c < table.n; ++c) out << table.flags[c] << (c % 16 == 15 ? '\n' : ' ');
-  out << "\n</DataArray>\n";
-  for (index_t k = 0; k < table.columns(); ++k) {
-    out << "<DataArray type=\"Float64\" Name=\"" << table.names[k] << "\" format=\"ascii\">\n";
-    for (index_t c = 0; c < table.n; ++c) out << table.at(k, c) << (c % 8 == 7 ? '\n' : ' ');
-    out << "\n</DataArray>\n";
+void write_vti(const std::filesystem::path& path, const Grid<D>& g, const FieldTable& table,
+               const io::VtkOptions& opt = {}) {
+  std::array<index_t, 3> n{1, 1, 1};
+  std::array<double, 3> origin{0, 0, 0}, spacing{1, 1, 1};
+  for (int a = 0; a < D; ++a) {
+    n[static_cast<std::size_t>(a)] = g.n[a];
+    origin[static_cast<std::size_t>(a)] = g.lo[a];
+    spacing[static_cast<std::size_t>(a)] = g.h[a];
   }
-  out << "</CellData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+  io::ImageData img(io::Centering::cell, n, origin, spacing);
+  img.cell_scalar("flags", table.flags.data());
+  for (index_t k = 0; k < table.columns(); ++k)
+    img.cell_scalar(table.names[k], table.data.data() + k * table.n);
+  if (const index_t vx = table.find("vx"); vx >= 0) {
+    std::array<const double*, 3> v{nullptr, nullptr, nullptr};
+    for (int a = 0; a < D; ++a)
+      v[static_cast<std::size_t>(a)] = table.data.data() + (vx + a) * table.n;
+    img.cell_vector("velocity", v);
+  }
+  img.write(path, opt);
 }
 
 }  // namespace lbdem::cg
