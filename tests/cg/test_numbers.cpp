@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -52,6 +53,7 @@ TEST(LambdaSt, MatchesHighPrecisionReferenceFrom1em12To1e12) {
         << "St = " << st;
   }
   RecordProperty("worst_relative_error", std::to_string(worst));
+  std::printf("  lambda(St), St = 1e-12 .. 1e12: worst relative error %.2e\n", worst);
 }
 
 TEST(LambdaSt, IsMonotoneWithTheLimits1Over18And1Over9) {
@@ -131,6 +133,10 @@ TEST(GLawFit, RecoversThePapersParametersFromSyntheticNoisyData) {
   EXPECT_NEAR(fp.c, p.at("phi_c"), 3 * fp.se_c);
   EXPECT_NEAR(-fp.k, p.at("b"), 3 * fp.se_k);
   EXPECT_LT(fm.se_k, 0.2);  // the errors are informative, not huge
+  std::printf(
+      "  fit: mu_c = %.4f +- %.4f, a = %.3f +- %.3f, phi_c = %.4f +- %.4f, b = %.3f +- %.3f"
+      " (n = %lld)\n",
+      fm.c, fm.se_c, fm.k, fm.se_k, fp.c, fp.se_c, -fp.k, fp.se_k, static_cast<long long>(fm.n));
   EXPECT_NEAR(fm.rms, 0.02, 0.003);
 }
 
@@ -160,6 +166,8 @@ TEST(GLawFit, StandardErrorsMatchTheScatterOverRealizations) {
   s = std::sqrt(s / (ks.size() - 1));
   EXPECT_NEAR(m, 2.7, 3 * s / std::sqrt(400.0));
   EXPECT_NEAR(se / s, 1.0, 0.15);
+  std::printf("  fit realizations: mean a = %.4f, scatter %.4f, mean reported stderr %.4f\n", m, s,
+              se);
 }
 
 TEST(GLawFit, RejectsTooFewPoints) {
@@ -196,6 +204,7 @@ TEST(Phase, EstimatesGyWhereThePackingFirstDilates) {
   // Departure by 0.004 is reached at 10^0.1 G_Y; bins are 0.1 decade wide.
   EXPECT_GE(y.G_Y, 1e-5);
   EXPECT_LE(y.G_Y, 1e-5 * std::pow(10.0, 0.25));
+  std::printf("  G_Y estimate: %.3e (true 1e-5)\n", y.G_Y);
 }
 
 TEST(FieldAverage, MeanAndStandardErrorPerValueSkippingUndefined) {
