@@ -2,7 +2,8 @@
 // Packing: spheres of d = 1 on a jittered cubic lattice (φ ≈ 0.5) with 3 contacts per particle
 // (its +x, +y, +z neighbours). Each kernel runs twice, without and with the contacts, so that
 // docs/performance-cg.md can separate the particle and contact costs.
-// Args: {particles, threads, with_contacts}.
+// Args: {particles, threads, with_contacts}. Counters: ns_per_particle is the whole evaluation
+// (binning, reduction, fields) divided by the particle count.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -110,12 +111,16 @@ void run(benchmark::State& state, Kernel kernel, double cell) {
       benchmark::Counter(np, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void args(benchmark::internal::Benchmark* b) {
-  for (long n : {10000L, 100000L, 1000000L})
+// Box kernels up to 1e6 particles; the smooth kernels (a ~113-cell stencil per point and four
+// points per contact line) up to 1e5, where their per-particle cost has already settled.
+void sizes(benchmark::internal::Benchmark* b, long largest) {
+  for (long n = 10000; n <= largest; n *= 10)
     for (long t : {1L, 2L})
       for (long c : {0L, 1L}) b->Args({n, t, c});
-  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.3);
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
 }
+void args(benchmark::internal::Benchmark* b) { sizes(b, 1000000); }
+void small_args(benchmark::internal::Benchmark* b) { sizes(b, 100000); }
 
 void BoxExact3d(benchmark::State& s) { run<XYZ>(s, Box{}, 3.0); }
 void BoxCentre3d(benchmark::State& s) { run<XYZ>(s, Box{0, Box::Volume::centre}, 3.0); }
@@ -126,8 +131,8 @@ void Gauss3d(benchmark::State& s) { run<XYZ>(s, Gauss(1.0, 3.0), 1.0); }
 BENCHMARK(BoxExact3d)->Apply(args);
 BENCHMARK(BoxCentre3d)->Apply(args);
 BENCHMARK(BoxExactXZ)->Apply(args);
-BENCHMARK(Lucy3d)->Apply(args);
-BENCHMARK(Gauss3d)->Apply(args);
+BENCHMARK(Lucy3d)->Apply(small_args);
+BENCHMARK(Gauss3d)->Apply(small_args);
 
 }  // namespace
 
