@@ -1,0 +1,185 @@
+#pragma once
+// Which cells each particle covers, and by how much: the solid-fraction map of the partially
+// saturated method. Only the cells inside a particle's reach are touched (never a full-grid sweep),
+// and two views are kept:
+//   - per particle: its (cell, ε) entries, for forces and torques;
+//   - per cell: a linked list through the entries of every particle that covers it, for the
+//     collision step, which must sum over several particles in one cell.
+// Storage is reused between builds: no allocation once the capacity has grown to the scene.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lbdem/core/error.hpp"
+#include "lbdem/core/parallel.hpp"
+#include "lbdem/core/types.hpp"
+#include "lbdem/coupling/coverage.hpp"
+
+namespace lbdem::coupling {
+
+/// Grid the map refers to: interior cells only, x fastest, cell (x, y[, z]) has index
+/// x + nx·(y + ny·z), its centre at the integer coordinates (lattice units).
+template <int D>
+struct CellGrid {
+  static_assert(D == 2 || D == 3, "CellGrid: dimension must be 2 or 3");
+  std::array<index_t, D> extent{};
+  std::array<bool, D> periodic{};
+
+  [[nodiscard]] index_t cell_count() const {
+    index_t n = 1;
+    for (index_t e : extent) n *= e;
+    return n;
+  }
+  [[nodiscard]] index_t index(const std::array<index_t, D>& x) const {
+    index_t id = x[D - 1];
+    for (int a = D - 2; a >= 0; --a) id = id * extent[a] + x[a];
+    return id;
+  }
+};
+
+template <Real T, int D, class Estimator = PlaneCut>
+requires CoverageEstimator<Estimator, T, D>
+class CoverageMap {
+ public:
+  struct Entry {
+    index_t cell;
+    std::int32_t particle;
+    T eps;
+  };
+
+  explicit CoverageMap(CellGrid<D> grid, Estimator estimator = {})
+      : grid_(grid), estimator_(estimator) {
+    for (int a = 0; a < D; ++a)
+      require(grid.extent[a] > 0, "CoverageMap: grid extent along axis ", a, " is ", grid.extent[a],
+              ", must be > 0");
+    head_.assign(static_cast<std::size_t>(grid_.cell_count()), -1);
+  }
+
+  /// Rebuilds the map. centres and radii in lattice units (cell size 1).
+  void build(std::span<const Vec<T, D>> centres, std::span<const T> radii) {
+    require(centres.size() == radii.size(), "CoverageMap::build: ", centres.size(), " centres but ",
+            radii.size(), " radii");
+    const auto np = static_cast<index_t>(centres.size());
+    for (index_t c : covered_) head_[static_cast<std::size_t>(c)] = -1;
+    covered_.clear();
+    // Upper bound of entries per particle from its bounding box, then fill in parallel.
+    begin_.resize(static_cast<std::size_t>(np) + 1);
+    count_.resize(static_cast<std::size_t>(np));
+    shapes_.resize(static_cast<std::size_t>(np));
+    begin_[0] = 0;
+    for (index_t p = 0; p < np; ++p) {
+      const T r = radii[static_cast<std::size_t>(p)];
+      require(r > T(0) && std::isfinite(r), "CoverageMap::build: particle ", p, " has radius ", r,
+              " cells, must be positive and finite");
+      const auto& c = centres[static_cast<std::size_t>(p)];
+      require(c.allFinite(), "CoverageMap::build: particle ", p, " has a non-finite centre");
+      shapes_[static_cast<std::size_t>(p)] = estimator_.template prepare<T, D>(r);
+      const T reach = estimator_.template reach<T, D>(shapes_[static_cast<std::size_t>(p)]);
+      index_t box = 1;
+      for (int a = 0; a < D; ++a) box *= 2 * static_cast<index_t>(std::ceil(reach)) + 2;
+      begin_[static_cast<std::size_t>(p) + 1] = begin_[static_cast<std::size_t>(p)] + box;
+    }
+    entries_.resize(static_cast<std::size_t>(begin_.back()));
+    parallel_for(0, np, [&](index_t p) { fill(p, centres[static_cast<std::size_t>(p)]); });
+    // Serial linking in particle order keeps the per-cell sums deterministic.
+    next_.resize(entries_.size());
+    for (index_t p = 0; p < np; ++p) {
+      const index_t b = begin_[static_cast<std::size_t>(p)];
+      for (index_t k = b; k < b + count_[static_cast<std::size_t>(p)]; ++k) {
+        const auto cell = static_cast<std::size_t>(entries_[static_cast<std::size_t>(k)].cell);
+        if (head_[cell] < 0) covered_.push_back(static_cast<index_t>(cell));
+        next_[static_cast<std::size_t>(k)] = head_[cell];
+        head_[cell] = k;
+      }
+    }
+  }
+
+  [[nodiscard]] const CellGrid<D>& grid() const { return grid_; }
+  [[nodiscard]] index_t particle_count() const { return static_cast<index_t>(count_.size()); }
+
+  /// The (cell, ε) entries of particle p.
+  [[nodiscard]] std::span<const Entry> cells_of(index_t p) const {
+    const auto b = static_cast<std::size_t>(begin_[static_cast<std::size_t>(p)]);
+    return {entries_.data() + b, static_cast<std::size_t>(count_[static_cast<std::size_t>(p)])};
+  }
+  /// Every cell covered by at least one particle, each once.
+  [[nodiscard]] std::span<const index_t> covered_cells() const { return covered_; }
+  /// First entry covering `cell` (−1 if none); follow with next_entry.
+  [[nodiscard]] index_t first_entry(index_t cell) const {
+    return head_[static_cast<std::size_t>(cell)];
+  }
+  [[nodiscard]] index_t next_entry(index_t k) const { return next_[static_cast<std::size_t>(k)]; }
+  [[nodiscard]] const Entry& entry(index_t k) const {
+    return entries_[static_cast<std::size_t>(k)];
+  }
+
+  /// Σ ε over the cells of particle p: its volume in cell volumes, as the map sees it.
+  [[nodiscard]] T covered_volume(index_t p) const {
+    T s = 0;
+    for (const auto& e : cells_of(p)) s += e.eps;
+    return s;
+  }
+  /// Σ ε over every particle covering `cell`, not capped at 1.
+  [[nodiscard]] T cell_coverage(index_t cell) const {
+    T s = 0;
+    for (index_t k = first_entry(cell); k >= 0; k = next_entry(k)) s += entry(k).eps;
+    return s;
+  }
+
+ private:
+  using Shape = typename Estimator::template Shape<T>;
+
+  void fill(index_t p, const Vec<T, D>& centre) {
+    const Shape& shape = shapes_[static_cast<std::size_t>(p)];
+    const T reach = estimator_.template reach<T, D>(shape);
+    std::array<index_t, D> lo{}, hi{};
+    for (int a = 0; a < D; ++a) {
+      lo[a] = static_cast<index_t>(std::ceil(centre[a] - reach));
+      hi[a] = static_cast<index_t>(std::floor(centre[a] + reach));
+      if (!grid_.periodic[a]) {  // cells outside a closed axis do not exist
+        lo[a] = std::max<index_t>(lo[a], 0);
+        hi[a] = std::min<index_t>(hi[a], grid_.extent[a] - 1);
+      }
+    }
+    index_t k = begin_[static_cast<std::size_t>(p)];
+    std::array<index_t, D> x = lo;
+    if (!box_nonempty(lo, hi)) {
+      count_[static_cast<std::size_t>(p)] = 0;
+      return;
+    }
+    while (true) {
+      Vec<T, D> rel;
+      std::array<index_t, D> wrapped{};
+      for (int a = 0; a < D; ++a) {
+        rel[a] = T(x[a]) - centre[a];
+        const index_t n = grid_.extent[a];
+        wrapped[a] = ((x[a] % n) + n) % n;
+      }
+      const T eps = estimator_.template coverage<T, D>(shape, rel);
+      if (eps > T(0))
+        entries_[static_cast<std::size_t>(k++)] = {grid_.index(wrapped),
+                                                   static_cast<std::int32_t>(p), eps};
+      int a = 0;  // odometer over the box, x fastest
+      while (a < D && ++x[a] > hi[a]) x[a] = lo[a], ++a;
+      if (a == D) break;
+    }
+    count_[static_cast<std::size_t>(p)] = k - begin_[static_cast<std::size_t>(p)];
+  }
+
+  static bool box_nonempty(const std::array<index_t, D>& lo, const std::array<index_t, D>& hi) {
+    for (int a = 0; a < D; ++a)
+      if (lo[a] > hi[a]) return false;
+    return true;
+  }
+
+  CellGrid<D> grid_;
+  Estimator estimator_;
+  std::vector<index_t> begin_, count_, next_, head_, covered_;
+  std::vector<Shape> shapes_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace lbdem::coupling
