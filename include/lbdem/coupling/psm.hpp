@@ -1,0 +1,138 @@
+#pragma once
+// The partially saturated method (PSM) of Noble & Torczynski (1998, Int. J. Mod. Phys. C 9:1189):
+// in a cell covered by particles n with weights B_n,
+//     f_i ← f_i + (1 − Σ_n B_n) Ω_i^fluid + Σ_n B_n Ω_i^{s,n}
+// so that an uncovered cell is plain fluid and a fully covered one is driven to the solid's
+// velocity. Ω^fluid is whatever the collision operator did (BGK, TRT, MRT, with forcing); this
+// header supplies the weightings B(ε, τ) and the solid operators Ω^s as policies, and the
+// per-cell update. Lattice units (Δx = Δt = 1).
+//
+// Hydrodynamic force on particle n from one cell: F_n = −B_n Σ_i Ω_i^{s,n} c_i — exactly the
+// momentum the solid term adds to the fluid, with the opposite sign, so fluid + particles conserve
+// momentum to round-off.
+#include <concepts>
+
+#include "lbdem/core/types.hpp"
+#include "lbdem/lattice/concept.hpp"
+
+namespace lbdem::coupling {
+
+// --- weightings B(ε, τ)
+// ---------------------------------------------------------------------------
+
+/// B = ε: the simplest weighting; slightly viscosity-dependent drag.
+struct WeightLinear {
+  static constexpr const char* name = "B=eps";
+  template <Real T>
+  static T weight(T eps, T /*tau*/) {
+    return eps;
+  }
+};
+
+/// B = ε(τ − ½)/((1 − ε) + (τ − ½)), Noble & Torczynski's second weighting: makes the drag less
+/// sensitive to τ; the one the paper's code uses.
+struct WeightTau {
+  static constexpr const char* name = "B=eps(tau-1/2)/((1-eps)+(tau-1/2))";
+  template <Real T>
+  static T weight(T eps, T tau) {
+    const T t = tau - T(0.5);
+    return eps * t / ((T(1) - eps) + t);
+  }
+};
+
+template <class W>
+concept Weighting = requires(float ef, double ed) {
+  { W::template weight<float>(ef, ef) } -> std::same_as<float>;
+  { W::template weight<double>(ed, ed) } -> std::same_as<double>;
+  { W::name } -> std::convertible_to<const char*>;
+};
+
+// --- solid collision operators Ω_i^s
+// --------------------------------------------------------------- Arguments: the pre-collision
+// populations f, density ρ, fluid velocity u, the solid velocity u_s at the cell, the relaxation
+// time τ and the index i. feq(i, ρ, v) is the second-order equilibrium.
+
+namespace detail {
+template <lattice::Lattice L, Real T>
+T feq(int i, T rho, const T* u) {
+  T cu = 0, usq = 0;
+  for (int a = 0; a < L::D; ++a) {
+    cu += T(L::c[i][a]) * u[a];
+    usq += u[a] * u[a];
+  }
+  return T(L::w[i]) * rho * (T(1) + T(3) * cu + T(4.5) * cu * cu - T(1.5) * usq);
+}
+}  // namespace detail
+
+/// Noble & Torczynski 1998: bounce-back of the non-equilibrium part,
+/// Ω_i^s = [f_{−i} − f^eq_{−i}(ρ, u)] − [f_i − f^eq_i(ρ, u_s)].
+struct SolidNobleTorczynski {
+  static constexpr const char* name = "noble-torczynski";
+  template <lattice::Lattice L, Real T>
+  static T omega(int i, const T* f, T rho, const T* u, const T* us, T /*tau*/) {
+    const int o = L::opposite[i];
+    return (f[o] - detail::feq<L>(o, rho, u)) - (f[i] - detail::feq<L>(i, rho, us));
+  }
+};
+
+/// Superposition (Holdych et al. 2004, Int. J. Numer. Methods Fluids 38; Strack & Cook 2007):
+/// the solid part relaxes fully to the solid's equilibrium, Ω_i^s = f^eq_i(ρ, u_s) − f_i +
+/// (1 − 1/τ)(f_i − f^eq_i(ρ, u)). Cheaper, no opposite population, slightly more diffusive.
+struct SolidSuperposition {
+  static constexpr const char* name = "superposition";
+  template <lattice::Lattice L, Real T>
+  static T omega(int i, const T* f, T rho, const T* u, const T* us, T tau) {
+    const T fe = detail::feq<L>(i, rho, u);
+    return detail::feq<L>(i, rho, us) - f[i] + (T(1) - T(1) / tau) * (f[i] - fe);
+  }
+};
+
+/// The paper's code (MechSys, Galindo-Torres 2013): both halves taken about the solid's
+/// equilibrium, Ω_i^s = [f_{−i} − f^eq_{−i}(ρ, u_s)] − [f_i − f^eq_i(ρ, u_s)].
+struct SolidMechSys {
+  static constexpr const char* name = "mechsys";
+  template <lattice::Lattice L, Real T>
+  static T omega(int i, const T* f, T rho, const T* /*u*/, const T* us, T /*tau*/) {
+    const int o = L::opposite[i];
+    return (f[o] - detail::feq<L>(o, rho, us)) - (f[i] - detail::feq<L>(i, rho, us));
+  }
+};
+
+template <class S, class L>
+concept SolidOperator = lattice::Lattice<L> && requires(const double* f, double rho, int i) {
+  { S::template omega<L, double>(i, f, rho, f, f, rho) } -> std::same_as<double>;
+  { S::name } -> std::convertible_to<const char*>;
+};
+
+/// One covering particle as the cell update sees it.
+template <Real T, int D>
+struct CellCover {
+  T weight;       ///< B_n (already limited so that Σ B_n ≤ 1)
+  Vec<T, D> u_s;  ///< the solid's velocity at the cell centre: u_p + ω × r
+};
+
+/// PSM update of one cell. f_pre: populations before collision; f_post: after the fluid collision
+/// (overwritten with the PSM result). `covers` lists the n particles; `force_out[n]` receives the
+/// hydrodynamic force −B_n Σ_i Ω_i^{s,n} c_i on particle n.
+template <lattice::Lattice L, class Solid, Real T>
+requires SolidOperator<Solid, L>
+void psm_cell(const T* f_pre, T* f_post, T rho, const T* u, T tau, const CellCover<T, L::D>* covers,
+              int n, Vec<T, L::D>* force_out) {
+  T b_total = 0;
+  for (int k = 0; k < n; ++k) b_total += covers[k].weight;
+  T fluid_part[L::Q];
+  for (int i = 0; i < L::Q; ++i) fluid_part[i] = (T(1) - b_total) * (f_post[i] - f_pre[i]);
+  for (int i = 0; i < L::Q; ++i) f_post[i] = f_pre[i] + fluid_part[i];
+  for (int k = 0; k < n; ++k) {
+    const T b = covers[k].weight;
+    Vec<T, L::D> momentum = Vec<T, L::D>::Zero();
+    for (int i = 0; i < L::Q; ++i) {
+      const T om = b * Solid::template omega<L, T>(i, f_pre, rho, u, covers[k].u_s.data(), tau);
+      f_post[i] += om;
+      for (int a = 0; a < L::D; ++a) momentum[a] += om * T(L::c[i][a]);
+    }
+    force_out[k] = -momentum;
+  }
+}
+
+}  // namespace lbdem::coupling
