@@ -17,6 +17,7 @@
 #include "lbdem/core/parallel.hpp"
 #include "lbdem/core/types.hpp"
 #include "lbdem/coupling/coverage.hpp"
+#include "lbdem/coupling/parallel.hpp"
 
 namespace lbdem::coupling {
 
@@ -83,7 +84,8 @@ class CoverageMap {
       begin_[static_cast<std::size_t>(p) + 1] = begin_[static_cast<std::size_t>(p)] + box;
     }
     entries_.resize(static_cast<std::size_t>(begin_.back()));
-    parallel_for(0, np, [&](index_t p) { fill(p, centres[static_cast<std::size_t>(p)]); });
+    detail::parallel_for_work(np, begin_.back(),
+                              [&](index_t p) { fill(p, centres[static_cast<std::size_t>(p)]); });
     // Serial linking in particle order keeps the per-cell sums deterministic.
     next_.resize(entries_.size());
     for (index_t p = 0; p < np; ++p) {
@@ -115,6 +117,10 @@ class CoverageMap {
   [[nodiscard]] const Entry& entry(index_t k) const {
     return entries_[static_cast<std::size_t>(k)];
   }
+  /// Global index of particle p's first entry: cells_of(p)[j] is entry(entry_begin(p) + j).
+  [[nodiscard]] index_t entry_begin(index_t p) const { return begin_[static_cast<std::size_t>(p)]; }
+  /// Size of the entry index space (for per-entry arrays indexed like entry(k)).
+  [[nodiscard]] index_t entry_capacity() const { return static_cast<index_t>(entries_.size()); }
 
   /// Σ ε over the cells of particle p: its volume in cell volumes, as the map sees it.
   [[nodiscard]] T covered_volume(index_t p) const {

@@ -1,0 +1,239 @@
+#pragma once
+// The partially saturated method wired into the fluid's collide–stream sweep.
+//
+//   coupling::PsmCoupling<L, T, Psm<EdgeLength, WeightTau, SolidMechSys>> psm(fluid_grid,
+//   periodic); lbm::Fluid<L, T, BGK<L,T>, AA, GuoForce<T,D>, coupling::PsmHook<L, T, Scheme>>
+//   fluid(...); each step:  psm.map(centres, radii, velocities, omegas);   // lattice units
+//               fluid.hook() = psm.hook();  fluid.step();      // PSM inside the sweep
+//               psm.reduce();  psm.force(p), psm.torque(p)      // lattice units
+//
+// map(): the coverage map (only the cells particles overlap), a dense lookup from the fluid's
+// padded cell index to the first covering entry (filled for covered cells only and reset at the
+// next map), the solid velocity u_p + ω × r and the branch vector r (cell centre − particle
+// centre, minimum image on periodic axes) per entry.
+// hook (per fluid cell, inside the parallel sweep): B_n = W(ε_n, τ) for every covering entry,
+// scaled so that Σ B ≤ 1; psm_cell(); each entry's force into its own slot (an entry belongs to
+// one cell, so no two threads write the same slot).
+// reduce(): F_p = Σ_entries F_k, T_p = Σ r_k × F_k, per particle in parallel.
+// Lattice units throughout (Δx = Δt = 1; cell centres at integer coordinates).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <span>
+#include <vector>
+
+#include "lbdem/core/error.hpp"
+#include "lbdem/core/parallel.hpp"
+#include "lbdem/core/types.hpp"
+#include "lbdem/coupling/coverage.hpp"
+#include "lbdem/coupling/coverage_map.hpp"
+#include "lbdem/coupling/parallel.hpp"
+#include "lbdem/coupling/psm.hpp"
+#include "lbdem/dem/vector_ops.hpp"
+#include "lbdem/lattice/concept.hpp"
+#include "lbdem/lbm/grid.hpp"
+#include "lbdem/lbm/hook.hpp"
+
+namespace lbdem::coupling {
+
+/// The PSM coupling scheme as a model slot: coverage estimator × weighting × solid operator.
+/// single_cover = true keeps only the largest-coverage particle in each cell (MechSys).
+template <class Estimator = PlaneCut, Weighting W = WeightTau, class Solid = SolidNobleTorczynski,
+          bool SingleCover = false>
+struct Psm {
+  using estimator = Estimator;
+  using weighting = W;
+  using solid = Solid;
+  static constexpr bool single_cover = SingleCover;
+  static constexpr bool couples = true;
+};
+
+/// The paper's configuration (Ge et al. 2024 / MechSys, Galindo-Torres 2013): edge-length
+/// coverage, B = ε(τ−½)/((1−ε)+(τ−½)), Ω^s about the solid equilibrium, one particle per cell.
+/// Pair it with BGK or Smagorinsky<BGK>.
+using PaperPsm = Psm<EdgeLength, WeightTau, SolidMechSys, true>;
+
+template <class S>
+concept PsmScheme = requires {
+  typename S::estimator;
+  typename S::weighting;
+  typename S::solid;
+  { S::single_cover } -> std::convertible_to<bool>;
+}
+&&Weighting<typename S::weighting>;
+
+template <lattice::Lattice L, Real T, class Scheme>
+class PsmCoupling;
+
+/// The fluid's cell hook: a handle on a PsmCoupling (the fluid stores its hook by value).
+template <lattice::Lattice L, Real T, class Scheme>
+struct PsmHook {
+  static constexpr bool active = true;
+  const PsmCoupling<L, T, Scheme>* state = nullptr;
+  void operator()(const lbm::CellContext<L, T>& ctx) const { state->apply(ctx); }
+};
+
+template <lattice::Lattice L, Real T, class Scheme>
+class PsmCoupling {
+  static_assert(PsmScheme<Scheme>,
+                "lbdem::coupling::PsmCoupling: Scheme must be coupling::Psm<Estimator, Weighting, "
+                "Solid[, single_cover]> (e.g. Psm<PlaneCut, WeightTau, SolidNobleTorczynski>)");
+  static_assert(SolidOperator<typename Scheme::solid, L>,
+                "lbdem::coupling::PsmCoupling: Scheme::solid must be a solid operator "
+                "(SolidNobleTorczynski, SolidSuperposition or SolidMechSys)");
+  static_assert(CoverageEstimator<typename Scheme::estimator, T, L::D>,
+                "lbdem::coupling::PsmCoupling: Scheme::estimator must be a coverage estimator "
+                "(PlaneCut, DistanceRamp, SubcellSampling<N> or EdgeLength)");
+
+ public:
+  static constexpr int D = L::D;
+  static constexpr int Q = L::Q;
+  /// Most particles one cell may be covered by (several spheres touching near one cell).
+  static constexpr int max_covers = 8;
+  using vec = Vec<T, D>;
+  using ang = dem::Ang<T, D>;
+  using Map = CoverageMap<T, D, typename Scheme::estimator>;
+
+  /// `grid`: the fluid's grid; `periodic[a]`: whether axis a of the fluid domain is periodic.
+  PsmCoupling(const lbm::Grid<D>& grid, std::array<bool, D> periodic)
+      : grid_(grid), map_(cell_grid(grid, periodic)), periodic_(periodic) {
+    lookup_.assign(static_cast<std::size_t>(grid.padded_cells()), -1);
+  }
+
+  /// Rebuilds coverage, solid velocities and branch vectors. All in lattice units: centres with
+  /// cell (0,0[,0]) centred at the origin, velocities in cells per step, ω in radians per step.
+  void map(std::span<const vec> centres, std::span<const T> radii, std::span<const vec> velocity,
+           std::span<const ang> omega) {
+    require(velocity.size() == centres.size() && omega.size() == centres.size(),
+            "PsmCoupling::map: ", centres.size(), " centres but ", velocity.size(),
+            " velocities and ", omega.size(), " angular velocities");
+    for (index_t c : looked_up_) lookup_[static_cast<std::size_t>(c)] = -1;
+    looked_up_.clear();
+    map_.build(centres, radii);
+    const index_t cap = map_.entry_capacity();
+    const auto ucap = static_cast<std::size_t>(cap);
+    us_.resize(ucap);
+    branch_.resize(ucap);
+    force_.resize(ucap);
+    const auto np = static_cast<index_t>(centres.size());
+    detail::parallel_for_work(np, cap, [&](index_t p) {
+      const auto sp = static_cast<std::size_t>(p);
+      const index_t b = map_.entry_begin(p);
+      const auto cells = map_.cells_of(p);
+      for (std::size_t j = 0; j < cells.size(); ++j) {
+        const auto k = static_cast<std::size_t>(b) + j;
+        const auto x = interior_coords(cells[j].cell);
+        vec r;
+        for (int a = 0; a < D; ++a) {
+          T d = T(x[static_cast<std::size_t>(a)]) - centres[sp][a];
+          if (periodic_[static_cast<std::size_t>(a)]) {
+            const T n = T(grid_.size(a));
+            d -= n * std::nearbyint(d / n);
+          }
+          r[a] = d;
+        }
+        branch_[k] = r;
+        us_[k] = velocity[sp] + dem::cross<T, D>(omega[sp], r);
+        force_[k] = vec::Zero();  // stays zero where no fluid cell is updated (solid mask)
+      }
+    });
+    for (index_t c : map_.covered_cells()) {
+      const auto x = interior_coords(c);
+      const index_t pc = grid_.cell(x[0], x[1], D == 3 ? x[2] : 0);
+      int n = 0;
+      for (index_t k = map_.first_entry(c); k >= 0; k = map_.next_entry(k)) ++n;
+      if (!Scheme::single_cover && n > max_covers)
+        throw InputError(message("lbdem: PsmCoupling: cell (", x[0], ", ", x[1],
+                                 D == 3 ? message(", ", x[2]) : std::string(), ") is covered by ",
+                                 n, " particles, more than the ", max_covers,
+                                 " one cell supports; particles overlap far too much"));
+      lookup_[static_cast<std::size_t>(pc)] = map_.first_entry(c);
+      looked_up_.push_back(pc);
+    }
+    forces_.assign(static_cast<std::size_t>(np), vec::Zero());
+    torques_.assign(static_cast<std::size_t>(np), ang::Zero());
+  }
+
+  [[nodiscard]] PsmHook<L, T, Scheme> hook() const { return {this}; }
+
+  /// The PSM update of one cell; called by the fluid's sweep (concurrently for distinct cells).
+  void apply(const lbm::CellContext<L, T>& ctx) const {
+    const index_t k0 = lookup_[static_cast<std::size_t>(ctx.cell)];
+    if (k0 < 0) return;
+    const T tau = T(1) / ctx.omega;
+    CellCover<T, D> covers[max_covers];
+    index_t ids[max_covers];
+    int n = 0;
+    if constexpr (Scheme::single_cover) {
+      index_t best = k0;
+      for (index_t k = map_.next_entry(k0); k >= 0; k = map_.next_entry(k))
+        if (map_.entry(k).eps > map_.entry(best).eps) best = k;
+      covers[0] = {Scheme::weighting::weight(map_.entry(best).eps, tau),
+                   us_[static_cast<std::size_t>(best)]};
+      ids[0] = best;
+      n = 1;
+    } else {
+      T total = 0;
+      for (index_t k = k0; k >= 0 && n < max_covers; k = map_.next_entry(k), ++n) {
+        const T b = Scheme::weighting::weight(std::min(map_.entry(k).eps, T(1)), tau);
+        covers[n] = {b, us_[static_cast<std::size_t>(k)]};
+        ids[n] = k;
+        total += b;
+      }
+      if (total > T(1))
+        for (int m = 0; m < n; ++m) covers[m].weight /= total;
+    }
+    vec f[max_covers];
+    psm_cell<L, typename Scheme::solid>(ctx.f_pre, ctx.f_post, ctx.rho, ctx.u, tau, covers, n, f);
+    for (int m = 0; m < n; ++m) force_[static_cast<std::size_t>(ids[m])] = f[m];
+  }
+
+  /// Sums the per-entry forces of the last fluid step into each particle's force and torque.
+  void reduce() {
+    const index_t np = map_.particle_count();
+    detail::parallel_for_work(np, map_.entry_capacity(), [&](index_t p) {
+      const auto b = static_cast<std::size_t>(map_.entry_begin(p));
+      const std::size_t n = map_.cells_of(p).size();
+      vec F = vec::Zero();
+      ang M = ang::Zero();
+      for (std::size_t k = b; k < b + n; ++k) {
+        F += force_[k];
+        M += dem::cross<T, D>(branch_[k], force_[k]);
+      }
+      forces_[static_cast<std::size_t>(p)] = F;
+      torques_[static_cast<std::size_t>(p)] = M;
+    });
+  }
+
+  [[nodiscard]] const vec& force(index_t p) const { return forces_[static_cast<std::size_t>(p)]; }
+  [[nodiscard]] const ang& torque(index_t p) const { return torques_[static_cast<std::size_t>(p)]; }
+  [[nodiscard]] const Map& coverage() const { return map_; }
+  /// Σ ε over the particles covering fluid cell `cell` (flat padded index), 0 if uncovered.
+  [[nodiscard]] T solid_fraction(index_t cell) const {
+    T s = 0;
+    for (index_t k = lookup_[static_cast<std::size_t>(cell)]; k >= 0; k = map_.next_entry(k))
+      s += map_.entry(k).eps;
+    return s;
+  }
+
+ private:
+  static CellGrid<D> cell_grid(const lbm::Grid<D>& g, std::array<bool, D> periodic) {
+    CellGrid<D> cg;
+    for (int a = 0; a < D; ++a) cg.extent[static_cast<std::size_t>(a)] = g.size(a);
+    cg.periodic = periodic;
+    return cg;
+  }
+  [[nodiscard]] std::array<index_t, 3> interior_coords(index_t c) const {
+    const index_t nx = grid_.size(0), ny = grid_.size(1);
+    return {c % nx, (c / nx) % ny, D == 3 ? c / (nx * ny) : 0};
+  }
+  lbm::Grid<D> grid_;
+  Map map_;
+  std::array<bool, D> periodic_;
+  std::vector<index_t> lookup_, looked_up_;
+  std::vector<vec> us_, branch_, forces_;
+  mutable std::vector<vec> force_;  // written by apply() from the sweep, one slot per entry
+  std::vector<ang> torques_;
+};
+
+}  // namespace lbdem::coupling

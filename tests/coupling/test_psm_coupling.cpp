@@ -1,0 +1,164 @@
+// The PSM hook inside lbm::Fluid: momentum exchange with the right sign for BGK, TRT and MRT,
+// rest stays rest, the solid velocity is imposed, and the torque follows the branch vectors.
+#include "lbdem/coupling/psm_coupling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+#include "lbdem/lbm.hpp"
+
+namespace {
+using namespace lbdem;
+using lattice::D2Q9;
+using lattice::D3Q19;
+
+template <class L, class Collision, class Scheme>
+struct Rig {
+  static constexpr int D = L::D;
+  using vec = Vec<double, D>;
+  using ang = dem::Ang<double, D>;
+  using Coupling = coupling::PsmCoupling<L, double, Scheme>;
+  using Fluid =
+      lbm::Fluid<L, double, Collision, lbm::AA, lbm::NoForce, coupling::PsmHook<L, double, Scheme>>;
+
+  Rig(index_t n, Collision col) : fluid(domain(n), col), psm(fluid.grid(), periodic()) {}
+
+  static lbm::Domain<D> domain(index_t n) {
+    lbm::Domain<D> d;
+    d.size = {n, n, D == 3 ? n : 1};
+    return d;
+  }
+  static std::array<bool, D> periodic() {
+    std::array<bool, D> p;
+    p.fill(true);
+    return p;
+  }
+  vec momentum() const {
+    vec m = vec::Zero();
+    for (const auto& r : fluid.runs())
+      for (index_t c = r.begin; c < r.end; ++c) {
+        double f[L::Q];
+        fluid.populations(c, f);
+        for (int i = 0; i < L::Q; ++i)
+          for (int a = 0; a < D; ++a) m[a] += f[i] * L::c[i][a];
+      }
+    return m;
+  }
+  void step(const std::vector<vec>& x, const std::vector<double>& r, const std::vector<vec>& v,
+            const std::vector<ang>& w) {
+    psm.map(x, r, v, w);
+    fluid.hook() = psm.hook();
+    fluid.step();
+    psm.reduce();
+  }
+
+  Fluid fluid;
+  Coupling psm;
+};
+
+// Momentum: each fluid step changes the fluid's momentum by exactly minus the hydrodynamic
+// forces reported for the particles (the PSM force is the momentum the solid term removes).
+template <class L, class Collision, class Scheme>
+void check_momentum_exchange(Collision col) {
+  using R = Rig<L, Collision, Scheme>;
+  using vec = typename R::vec;
+  using ang = typename R::ang;
+  R rig(16, col);
+  std::vector<vec> x{vec::Constant(5.3), vec::Constant(10.6)};
+  x[1][0] = 11.2;
+  std::vector<double> r{2.7, 2.2};
+  std::vector<vec> v{vec::Constant(0.02), vec::Constant(-0.01)};
+  v[1][0] = 0.015;
+  std::vector<ang> w{ang::Constant(0.004), ang::Constant(-0.003)};
+  double worst = 0, scale = 0;
+  for (int s = 0; s < 40; ++s) {
+    const vec before = rig.momentum();
+    rig.step(x, r, v, w);
+    const vec after = rig.momentum();
+    const vec total = rig.psm.force(0) + rig.psm.force(1);
+    worst = std::max(worst, (after - before + total).norm());
+    scale = std::max(scale, total.norm());
+    for (std::size_t p = 0; p < x.size(); ++p) x[p] += v[p];  // particles move through cells
+  }
+  EXPECT_GT(scale, 1e-3) << "the particles must feel a real force";
+  EXPECT_LT(worst, 1e-13 * 16 * 16 * 16) << Collision::name << " " << Scheme::solid::name;
+}
+
+TEST(PsmCoupling, MomentumExchangeBgkTrtMrt3D) {
+  using NT = coupling::Psm<coupling::PlaneCut, coupling::WeightTau, coupling::SolidNobleTorczynski>;
+  check_momentum_exchange<D3Q19, lbm::BGK<D3Q19, double>, NT>(lbm::BGK<D3Q19, double>(0.8));
+  check_momentum_exchange<D3Q19, lbm::TRT<D3Q19, double>, NT>(lbm::TRT<D3Q19, double>(0.8));
+  check_momentum_exchange<D3Q19, lbm::MRT<D3Q19, double>, NT>(lbm::MRT<D3Q19, double>(0.8));
+}
+
+TEST(PsmCoupling, MomentumExchangeOperators2D) {
+  using Sup =
+      coupling::Psm<coupling::PlaneCut, coupling::WeightLinear, coupling::SolidSuperposition>;
+  check_momentum_exchange<D2Q9, lbm::BGK<D2Q9, double>, Sup>(lbm::BGK<D2Q9, double>(0.7));
+  check_momentum_exchange<D2Q9, lbm::MRT<D2Q9, double>, coupling::PaperPsm>(
+      lbm::MRT<D2Q9, double>(0.7));
+}
+
+// A particle at rest in fluid at rest: no force, no flow, to round-off.
+TEST(PsmCoupling, RestStaysRest) {
+  using R = Rig<D3Q19, lbm::BGK<D3Q19, double>, coupling::PaperPsm>;
+  R rig(12, lbm::BGK<D3Q19, double>(0.9));
+  std::vector<R::vec> x{R::vec(5.5, 6.1, 5.8)};
+  std::vector<double> r{3.1};
+  std::vector<R::vec> v{R::vec::Zero()};
+  std::vector<R::ang> w{R::ang::Zero()};
+  for (int s = 0; s < 20; ++s) rig.step(x, r, v, w);
+  EXPECT_LT(rig.psm.force(0).norm(), 1e-14);
+  EXPECT_LT(rig.psm.torque(0).norm(), 1e-13);
+  EXPECT_LT(rig.momentum().norm(), 1e-13);
+}
+
+// Inside a large particle translating and rotating, the fluid takes the rigid-body velocity
+// u_p + ω × r (B = 1 cells relax fully to the solid), so the reported torque agrees in sign with ω.
+TEST(PsmCoupling, ImposesRigidBodyVelocity2D) {
+  using R =
+      Rig<D2Q9, lbm::BGK<D2Q9, double>,
+          coupling::Psm<coupling::PlaneCut, coupling::WeightTau, coupling::SolidNobleTorczynski>>;
+  R rig(40, lbm::BGK<D2Q9, double>(1.0));
+  const R::vec c(20.0, 20.0);
+  std::vector<R::vec> x{c};
+  std::vector<double> r{12.0};
+  std::vector<R::vec> v{R::vec(0.01, -0.005)};
+  std::vector<R::ang> w{R::ang::Constant(0.002)};
+  for (int s = 0; s < 600; ++s) rig.step(x, r, v, w);
+  double worst = 0;
+  for (index_t yy = 14; yy <= 26; ++yy)
+    for (index_t xx = 14; xx <= 26; ++xx) {
+      const R::vec rel(double(xx) - c[0], double(yy) - c[1]);
+      if (rel.norm() > 6) continue;
+      const R::vec expect = v[0] + dem::cross<double, 2>(w[0], rel);
+      const auto u = rig.fluid.velocity(xx, yy);
+      worst = std::max(worst, std::hypot(u[0] - expect[0], u[1] - expect[1]));
+    }
+  // A fully covered cell leaves collision with momentum exactly rho u_s; the velocity read after
+  // streaming mixes in its neighbours' non-equilibrium parts, an error that grows with r (measured
+  // 1.2e-4 at r = 6, 0.5 % of |u_s| ~ 0.023 there). A wrong sign of v or of w x r gives ~2e-2.
+  EXPECT_LT(worst, 2e-4);
+  // The fluid, dragged around, resists the rotation.
+  EXPECT_LT(rig.psm.torque(0)[0], 0.0);
+}
+
+TEST(PsmCoupling, RejectsMismatchedInputs) {
+  using R = Rig<D2Q9, lbm::BGK<D2Q9, double>, coupling::PaperPsm>;
+  R rig(8, lbm::BGK<D2Q9, double>(1.0));
+  std::vector<R::vec> x{R::vec(3, 3)};
+  std::vector<double> r{1.0};
+  std::vector<R::vec> v;
+  std::vector<R::ang> w{R::ang::Zero()};
+  try {
+    rig.psm.map(x, r, v, w);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("1 centres but 0 velocities"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
