@@ -1,0 +1,333 @@
+#pragma once
+// Solver<Model>: fluid + particles + coupling + DEM sub-cycling, composed at compile time.
+//
+// One coupled step (DESIGN.md §5), Δt the LBM step:
+//   1. map the particles to the lattice (physical → lattice units; the centre of cell (0,0,0) is
+//      at lo + Δx/2, lo the DEM domain's lower corner): coverage, solid velocity u_p + ω × r;
+//   2. one fluid step with the PSM hook inside the collide–stream sweep;
+//   3. reduce the per-cell forces to a force and torque per particle, convert to physical units
+//      and write them into the particles' f_ext / t_ext (the solver owns those arrays);
+//   4. n = ceil(Δt / Δt_DEM) DEM sub-steps of Δt/n with the hydrodynamic load held fixed,
+//      Δt_DEM = t_c/20 (Hooke; T_R/5 for Hertz) unless settings.dem_substeps is given.
+// Gravity (GravityMode):
+//   buoyancy (default): particles feel (m − ρ_f V) g, the fluid carries no gravity (so no
+//     hydrostatic pressure gradient to resolve; a bed at rest feels no net fluid force);
+//   both: particles feel m g and the fluid ρ_f g (Guo force); buoyancy then comes from the
+//     resolved hydrostatic pressure on the particle surface.
+// A dry model (coupling::None, no lattice) holds a DEM system only; a fluid-only model holds a
+// fluid only. Guards at initialize(): fewer than settings.min_cells_per_diameter cells across the
+// smallest particle warns; a density ratio ρ_s/ρ_f below settings.min_density_ratio is an error
+// (explicit coupling without virtual mass is unstable for light particles, see
+// docs/guide-coupling.md).
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <span>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "lbdem/core/error.hpp"
+#include "lbdem/core/types.hpp"
+#include "lbdem/coupling/psm_coupling.hpp"
+#include "lbdem/dem/system.hpp"
+#include "lbdem/lbm/domain.hpp"
+#include "lbdem/lbm/fluid.hpp"
+#include "lbdem/lbm/hook.hpp"
+#include "lbdem/solver/model.hpp"
+
+namespace lbdem::solver {
+
+/// Physical scales of the lattice (SI): spacing, time step, fluid density.
+struct FluidUnits {
+  double dx = 0;
+  double dt = 0;
+  double rho = 0;
+};
+
+enum class GravityMode { buoyancy, both };
+
+struct Settings {
+  GravityMode gravity_mode = GravityMode::buoyancy;
+  long dem_substeps = 0;                ///< 0: n = ceil(Δt / Δt_DEM) from the contact time
+  double dem_step_fraction = 1.0 / 20;  ///< Δt_DEM = fraction × t_c (Hooke)
+  double min_cells_per_diameter = 6;    ///< warn below (DESIGN.md §6)
+  double min_density_ratio = 1.0;       ///< refuse ρ_s/ρ_f below (see docs/guide-coupling.md)
+};
+
+namespace detail {
+struct Empty {};
+
+template <class M, bool Fluid = has_fluid_v<M>>
+struct FluidTypes {
+  using fluid = Empty;
+  using coupling_state = Empty;
+};
+template <class M>
+struct FluidTypes<M, true> {
+  using L = typename M::lattice;
+  using T = typename M::real;
+  static constexpr bool couples = M::coupling::couples && has_particles_v<M>;
+  using hook =
+      std::conditional_t<couples, coupling::PsmHook<L, T, typename M::coupling>, lbm::NoHook>;
+  using fluid =
+      lbm::Fluid<L, T, typename M::collision, typename M::streaming, typename M::forcing, hook>;
+  template <bool C, class = void>
+  struct State {
+    using type = Empty;
+  };
+  template <class V>
+  struct State<true, V> {
+    using type = coupling::PsmCoupling<L, T, typename M::coupling>;
+  };
+  using coupling_state = typename State<couples>::type;
+};
+
+template <class M, bool Particles = has_particles_v<M>>
+struct DemTypes {
+  using system = Empty;
+};
+template <class M>
+struct DemTypes<M, true> {
+  using system = dem::System<dem::Model<typename M::real, M::dim, typename M::contact_law>>;
+};
+}  // namespace detail
+
+template <class M>
+class Solver {
+  static_assert(
+      SolverModel<M>,
+      "lbdem::solver::Solver<M>: M must be a model with `real`, `lattice`, "
+      "`contact_law`, `coupling` and `dim`, e.g. solver::Model<double, D3Q19, "
+      "BGK<D3Q19,double>, AA, dem::paper_law, coupling::PaperPsm> or DryModel/FluidModel");
+  static_assert(!M::coupling::couples || (has_fluid_v<M> && has_particles_v<M>),
+                "lbdem::solver::Solver<M>: a coupling scheme needs both a lattice and a contact "
+                "law; use coupling::None for a dry or a fluid-only model");
+
+ public:
+  using T = typename M::real;
+  static constexpr int D = M::dim;
+  static constexpr bool has_fluid = has_fluid_v<M>;
+  static constexpr bool has_particles = has_particles_v<M>;
+  static constexpr bool coupled = M::coupling::couples;
+  using vec = Vec<T, D>;
+  using ang = dem::Ang<T, D>;
+  using fluid_type = typename detail::FluidTypes<M>::fluid;
+  using dem_type = typename detail::DemTypes<M>::system;
+  using coupling_type = typename detail::FluidTypes<M>::coupling_state;
+
+  Settings settings;
+  vec gravity = vec::Zero();             ///< m/s²
+  vec fluid_acceleration = vec::Zero();  ///< extra body force per unit mass on the fluid (drive)
+
+  /// Dry DEM: particles only, time step dt.
+  Solver(const dem::Domain<T, D>& domain, T dt) requires(!has_fluid && has_particles)
+      : dt_(double(dt)) {
+    require(dt > 0 && std::isfinite(dt), "time step dt = ", dt, " s must be finite and > 0");
+    dem_.emplace(domain);
+  }
+
+  /// Fluid only.
+  template <class Collision>
+  Solver(lbm::Domain<D> fluid_domain, FluidUnits units,
+         Collision collision) requires(has_fluid && !has_particles)
+      : dt_(units.dt), units_(checked(units)) {
+    fluid_.emplace(std::move(fluid_domain), collision);
+  }
+
+  /// Fluid and particles; the fluid grid must span the DEM domain exactly (n_a Δx = L_a).
+  template <class Collision>
+  Solver(const dem::Domain<T, D>& domain, lbm::Domain<D> fluid_domain, FluidUnits units,
+         Collision collision) requires(has_fluid&& has_particles)
+      : dt_(units.dt), units_(checked(units)) {
+    for (int a = 0; a < D; ++a) {
+      const double L = double(domain.hi[a] - domain.lo[a]);
+      const double n = double(fluid_domain.size[static_cast<std::size_t>(a)]);
+      require(std::abs(n * units.dx - L) <= 1e-9 * L, "Solver: the fluid grid (", n, " cells of ",
+              units.dx, " m = ", n * units.dx, " m) must span the DEM domain along axis ", a, " (",
+              L, " m)");
+      require(domain.periodic[static_cast<std::size_t>(a)] == fluid_domain.periodic(a),
+              "Solver: axis ", a, " is ",
+              domain.periodic[static_cast<std::size_t>(a)] ? "" : "not ",
+              "periodic for the particles but ", fluid_domain.periodic(a) ? "" : "not ",
+              "periodic for the fluid; both must agree");
+    }
+    dem_.emplace(domain);
+    fluid_.emplace(std::move(fluid_domain), collision);
+    if constexpr (coupled) {
+      std::array<bool, D> periodic{};
+      for (int a = 0; a < D; ++a) periodic[static_cast<std::size_t>(a)] = domain.periodic[a];
+      coupling_.emplace(fluid_->grid(), periodic);
+    }
+  }
+
+  Solver(const Solver&) = delete;  // the fluid's hook points into this object
+  Solver& operator=(const Solver&) = delete;
+
+  [[nodiscard]] dem_type& dem() requires has_particles { return *dem_; }
+  [[nodiscard]] fluid_type& fluid() requires has_fluid { return *fluid_; }
+  [[nodiscard]] const coupling_type& coupling() const requires coupled { return *coupling_; }
+  [[nodiscard]] const FluidUnits& units() const { return units_; }
+
+  /// Applies settings and gravity, checks the guards, sets the DEM sub-steps. Called by the first
+  /// step(); call again after changing settings, gravity or particles.
+  void initialize() {
+    if constexpr (has_particles) {
+      auto& sys = *dem_;
+      sys.gravity = gravity;
+      sys.fluid_density = T(0);
+      if constexpr (has_fluid) {
+        if (settings.gravity_mode == GravityMode::buoyancy) sys.fluid_density = T(units_.rho);
+        check_particles();
+      }
+      substeps_ = 1;
+      if (settings.dem_substeps > 0) {
+        substeps_ = settings.dem_substeps;
+      } else if constexpr (has_fluid) {
+        if (sys.particles.size() > 0) {
+          const auto lim = sys.step_limits();
+          const double dt_dem = double(lim.contact_time) * settings.dem_step_fraction;
+          if (std::isfinite(dt_dem) && dt_dem > 0)
+            substeps_ = std::max(1L, static_cast<long>(std::ceil(dt_ / dt_dem * (1 - 1e-12))));
+        }
+      }
+    }
+    if constexpr (has_fluid) {
+      vec a = fluid_acceleration;
+      if (settings.gravity_mode == GravityMode::both || !has_particles) a += gravity;
+      const double to_lat = units_.dt * units_.dt / units_.dx;
+      if constexpr (requires(fluid_type & f) { f.forcing().value; }) {
+        for (int d = 0; d < D; ++d)
+          fluid_->forcing().value[static_cast<std::size_t>(d)] = T(double(a[d]) * to_lat);
+      } else {
+        require(a.isZero(),
+                "Solver: the model's forcing scheme has no body force, but gravity in "
+                "the fluid or a fluid acceleration was set");
+      }
+    }
+    ready_ = true;
+  }
+
+  /// One step: Δt of fluid (if any) and n DEM sub-steps of Δt/n (if particles).
+  void step() {
+    if (!ready_) initialize();
+    if constexpr (coupled) {
+      exchange();
+    } else if constexpr (has_fluid) {
+      fluid_->step();
+    }
+    if constexpr (has_particles) {
+      const T h = T(dt_ / double(substeps_));
+      for (long s = 0; s < substeps_; ++s) dem_->step(h);
+    }
+    ++steps_;
+  }
+  void run(long steps) {
+    for (long s = 0; s < steps; ++s) step();
+  }
+
+  [[nodiscard]] double dt() const { return dt_; }
+  [[nodiscard]] long steps() const { return steps_; }
+  [[nodiscard]] double time() const { return double(steps_) * dt_; }
+  [[nodiscard]] long dem_substeps() const { return substeps_; }
+
+  /// Converts a position to lattice coordinates (cell centres at integers).
+  [[nodiscard]] vec to_lattice_position(const vec& x) const requires(has_fluid&& has_particles) {
+    vec r;
+    for (int a = 0; a < D; ++a)
+      r[a] = T((double(x[a]) - double(dem_->domain().lo[a])) / units_.dx - 0.5);
+    return r;
+  }
+  [[nodiscard]] double force_scale() const {
+    return units_.rho * std::pow(units_.dx, D + 1) / (units_.dt * units_.dt);
+  }
+  [[nodiscard]] double torque_scale() const { return force_scale() * units_.dx; }
+
+ private:
+  static FluidUnits checked(FluidUnits u) {
+    require(u.dx > 0 && std::isfinite(u.dx), "Solver: lattice spacing dx = ", u.dx,
+            " m must be finite and > 0");
+    require(u.dt > 0 && std::isfinite(u.dt), "Solver: time step dt = ", u.dt,
+            " s must be finite and > 0");
+    require(u.rho > 0 && std::isfinite(u.rho), "Solver: fluid density rho = ", u.rho,
+            " kg/m^3 must be finite and > 0");
+    return u;
+  }
+
+  void check_particles() {
+    const auto& P = dem_->particles;
+    if (P.size() == 0) return;
+    double rmin = INFINITY, ratio = INFINITY;
+    index_t light = 0;
+    for (index_t i = 0; i < P.size(); ++i) {
+      const auto s = static_cast<std::size_t>(i);
+      rmin = std::min(rmin, double(P.radius[s]));
+      const double r = double(P.mass[s]) / (double(P.volume(i)) * units_.rho);
+      if (r < ratio) ratio = r, light = i;
+    }
+    const double cpd = 2 * rmin / units_.dx;
+    if (cpd < settings.min_cells_per_diameter)
+      warn(message("the smallest particle spans ", cpd, " cells per diameter, fewer than ",
+                   settings.min_cells_per_diameter,
+                   ": drag and torque lose accuracy (see docs/validation-coupling.md)"));
+    require(ratio >= settings.min_density_ratio, "particle ", light,
+            " has density ratio rho_s/rho_f = ", ratio, ", below the stable limit ",
+            settings.min_density_ratio,
+            " of the explicit coupling (no virtual mass); allowed range [",
+            settings.min_density_ratio, ", inf)");
+  }
+
+  void exchange() {
+    auto& sys = *dem_;
+    auto& P = sys.particles;
+    const auto np = static_cast<std::size_t>(P.size());
+    centres_.resize(np), radii_.resize(np), velocities_.resize(np), omegas_.resize(np);
+    const double inv_dx = 1.0 / units_.dx;
+    const double v_scale = units_.dt * inv_dx;
+    for (std::size_t i = 0; i < np; ++i) {
+      const auto ii = static_cast<index_t>(i);
+      centres_[i] = to_lattice_position(P.position(ii));
+      radii_[i] = T(double(P.radius[i]) * inv_dx);
+      velocities_[i] = P.velocity(ii) * T(v_scale);
+      omegas_[i] = P.omega(ii) * T(units_.dt);
+    }
+    coupling_->map(centres_, radii_, velocities_, omegas_);
+    fluid_->hook() = coupling_->hook();
+    fluid_->step();
+    coupling_->reduce();
+    const T fs = T(force_scale()), ts = T(torque_scale());
+    // The DEM's total force from its last evaluation holds the previous load; swap the load in
+    // it too, so that the first half-kick of this step already uses the new one and the
+    // particles receive exactly the impulse F Δt the fluid gave up (momentum to round-off).
+    for (std::size_t i = 0; i < np; ++i) {
+      for (int d = 0; d < D; ++d) {
+        const auto sd = static_cast<std::size_t>(d);
+        const T F = coupling_->force(static_cast<index_t>(i))[d] * fs;
+        P.f[sd][i] += F - P.f_ext[sd][i];
+        P.f_ext[sd][i] = F;
+      }
+      for (int d = 0; d < dem::rot_dim<D>; ++d) {
+        const auto sd = static_cast<std::size_t>(d);
+        const T Mq = coupling_->torque(static_cast<index_t>(i))[d] * ts;
+        P.t[sd][i] += Mq - P.t_ext[sd][i];
+        P.t_ext[sd][i] = Mq;
+      }
+    }
+  }
+
+  double dt_ = 0;
+  FluidUnits units_{};
+  long substeps_ = 1;
+  long steps_ = 0;
+  bool ready_ = false;
+  std::optional<dem_type> dem_;
+  [[no_unique_address]] std::conditional_t<has_fluid, std::optional<fluid_type>, detail::Empty>
+      fluid_;
+  [[no_unique_address]] std::conditional_t<coupled, std::optional<coupling_type>, detail::Empty>
+      coupling_;
+  std::vector<vec> centres_, velocities_;
+  std::vector<T> radii_;
+  std::vector<ang> omegas_;
+};
+
+}  // namespace lbdem::solver

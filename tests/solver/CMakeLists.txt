@@ -1,0 +1,1 @@
+lbdem_add_test(solver_tests SOURCES test_solver.cpp)
