@@ -3,8 +3,10 @@
 // scene compiles only what it uses.
 #include "lbdem/cg.hpp"
 #include "lbdem/core.hpp"
+#include "lbdem/coupling.hpp"
 #include "lbdem/dem.hpp"
 #include "lbdem/io.hpp"
 #include "lbdem/lattice.hpp"
 #include "lbdem/lbm.hpp"
+#include "lbdem/solver.hpp"
 #include "lbdem/units.hpp"
