@@ -12,3 +12,12 @@ set_tests_properties(examples.collapse.unknown_flag PROPERTIES WILL_FAIL TRUE LA
 set_tests_properties(examples.collapse.bad_value PROPERTIES
   PASS_REGULAR_EXPRESSION "--cells-per-diameter = 1 must be >= 2" LABELS unit)
 set_tests_properties(examples.collapse.short_run PROPERTIES LABELS unit TIMEOUT 300)
+
+# Rondon, Pouliquen & Aussillous 2011 (Phys. Fluids 23:073301): a submerged column prepared loose
+# runs out further than the same column prepared dense (dense ≈ half the loose run-out). Two
+# 1 s collapses (~5 min each on two cores): validation label.
+add_test(NAME examples.collapse.loose_runs_further_than_dense
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:collapse> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rondon
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/collapse_loose_dense.cmake)
+set_tests_properties(examples.collapse.loose_runs_further_than_dense PROPERTIES
+  LABELS validation TIMEOUT 3600)
