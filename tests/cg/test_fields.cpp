@@ -87,6 +87,22 @@ TEST(LatticeVolumeFraction, ExactBoxInXZAndIn2D) {
   CoarseGrain<double, 2, XY2, Box> cg({0.3, 0.3}, {6.3, 6.3}, 2.0);
   const auto t2 = cg.compute(d.view());
   for (index_t i = 0; i < t2.n; ++i) EXPECT_NEAR(t2("phi", i), pi * r * r, 1e-14);
+  // Smooth kernels in 2D (aliasing tolerance as in 3D: 3x the measured residue), on a lattice
+  // reaching beyond the cut-off around the domain.
+  Particles<2> wide;
+  for (int j = -7; j < 14; ++j)
+    for (int i = -7; i < 14; ++i) wide.add({i + 0.5, j + 0.5}, {0, 0}, r, 1.0);
+  CoarseGrain<double, 2, XY2, Gauss> cgg({0.3, 0.3}, {6.3, 6.3}, 0.5, Gauss(1.0, 5.0));
+  CoarseGrain<double, 2, XY2, Lucy> cgl({0.3, 0.3}, {6.3, 6.3}, 0.5, Lucy(3.0));
+  const auto tg = cgg.compute(wide.view()), tl = cgl.compute(wide.view());
+  double wg = 0, wl = 0;
+  for (index_t i = 0; i < tg.n; ++i) {
+    wg = std::max(wg, std::abs(tg("phi", i) / (pi * r * r) - 1));
+    wl = std::max(wl, std::abs(tl("phi", i) / (pi * r * r) - 1));
+  }
+  std::printf("  2D lattice phi: gauss w=a cut 5 %.2e, lucy c=3a %.2e\n", wg, wl);
+  EXPECT_LT(wg, 1e-5);  // measured 2.9e-6
+  EXPECT_LT(wl, 8e-3);  // measured 2.7e-3
 }
 
 // --- homogeneous simple shear --------------------------------------------------------------------

@@ -226,18 +226,23 @@ struct RadialKernel {
 
   template <int D, class Visit>
   void particle(const Grid<D>& g, const Point<D>& x, double /*r*/, Visit&& visit) const {
-    point(g, x, 1.0, visit);
+    const double one = 1.0;
+    points(g, &x, &one, 1, visit);
   }
 
+  /// The line integral ∫ψ by Gauss-Legendre over the points of the segment, in one pass over
+  /// the cells (each cell visited once with the summed weight).
   template <int D, class Visit>
   void segment(const Grid<D>& g, const Point<D>& p, const Point<D>& q, Visit&& visit) const {
     const auto& [xs, ws] = rule(line_points);
+    std::array<Point<D>, 8> ys;
+    std::array<double, 8> sc;
     for (int k = 0; k < line_points; ++k) {
       const double t = 0.5 * (xs[k] + 1);
-      Point<D> y{};
-      for (int a = 0; a < D; ++a) y[a] = p[a] + t * (q[a] - p[a]);
-      point(g, y, 0.5 * ws[k], visit);
+      for (int a = 0; a < D; ++a) ys[k][a] = p[a] + t * (q[a] - p[a]);
+      sc[k] = 0.5 * ws[k];
     }
+    points(g, ys.data(), sc.data(), line_points, visit);
   }
 
   template <int D>
@@ -248,43 +253,87 @@ struct RadialKernel {
  private:
   const Derived& self() const { return static_cast<const Derived&>(*this); }
 
+  static constexpr int max_span = 132;  ///< cells per axis one call can cover
+
+  /// Σ_q scale_q ψ(cell centre - y_q) for np <= 8 points, each cell visited once.
   template <int D, class Visit>
-  void point(const Grid<D>& g, const Point<D>& x, double scale, Visit&& visit) const {
-    const double cut = self().cutoff();
-    std::array<index_t, D> lo{}, hi{};
-    double uniform = scale;
-    int k = 0;
-    for (int a = 0; a < D; ++a) {
-      if (g.resolved(a)) {
-        lo[a] = std::max<index_t>(
-            0, static_cast<index_t>(std::ceil((x[a] - cut - g.lo[a]) / g.h[a] - 0.5)));
-        hi[a] = std::min<index_t>(
-            g.n[a] - 1, static_cast<index_t>(std::floor((x[a] + cut - g.lo[a]) / g.h[a] - 0.5)));
-        if (hi[a] < lo[a]) return;
-        ++k;
-      } else {
-        if (x[a] < g.lo[a] || x[a] >= g.hi[a]) return;
-        lo[a] = hi[a] = 0;
-        uniform /= (g.hi[a] - g.lo[a]);
-      }
-    }
-    const double norm = uniform * self().normalization(k);
-    std::array<index_t, D> ijk = lo;
-    for (;;) {
-      double r2 = 0;
-      for (int a = 0; a < D; ++a)
+  void points(const Grid<D>& g, const Point<D>* ys, const double* scale, int np,
+              Visit&& visit) const {
+    const double cut = self().cutoff(), cut2 = cut * cut;
+    std::array<index_t, D> lo, hi;
+    for (int a = 0; a < D; ++a) lo[a] = g.n[a], hi[a] = -1;
+    std::array<double, 8> s{};
+    int k = 0, active = 0;
+    for (int a = 0; a < D; ++a) k += g.resolved(a) ? 1 : 0;
+    for (int q = 0; q < np; ++q) {
+      s[q] = scale[q] * self().normalization(k);
+      for (int a = 0; a < D; ++a) {
+        const double x = ys[q][a];
         if (g.resolved(a)) {
-          const double d = g.centre(a, ijk[a]) - x[a];
-          r2 += d * d;
+          const auto l = static_cast<index_t>(std::ceil((x - cut - g.lo[a]) / g.h[a] - 0.5));
+          const auto h = static_cast<index_t>(std::floor((x + cut - g.lo[a]) / g.h[a] - 0.5));
+          if (std::max<index_t>(l, 0) > std::min<index_t>(h, g.n[a] - 1)) s[q] = 0;
+          if (s[q] != 0)
+            lo[a] = std::min(lo[a], std::max<index_t>(l, 0)),
+            hi[a] = std::max(hi[a], std::min<index_t>(h, g.n[a] - 1));
+        } else if (x < g.lo[a] || x >= g.hi[a]) {
+          s[q] = 0;
+        } else {
+          s[q] /= g.hi[a] - g.lo[a];
+          lo[a] = hi[a] = 0;
         }
-      if (r2 < cut * cut) visit(g.index(ijk), norm * self().shape(r2));
-      int a = 0;
-      for (; a < D; ++a) {
-        if (++ijk[a] <= hi[a]) break;
-        ijk[a] = lo[a];
       }
-      if (a == D) break;
+      active += s[q] != 0 ? 1 : 0;
     }
+    if (active == 0) return;
+    for (int a = 0; a < D; ++a)
+      if (hi[a] - lo[a] + 1 > max_span) {  // a long segment on a fine grid: one point at a time
+        for (int q = 0; q < np; ++q)
+          if (s[q] != 0) points(g, ys + q, scale + q, 1, visit);
+        return;
+      }
+    // Per-point, per-axis squared offsets (and factors of a separable kernel), so that the cell
+    // loop does a few adds per cell and point instead of re-deriving centres and exponentials.
+    std::array<std::array<std::array<double, max_span>, D>, 8> d2, fac;
+    for (int q = 0; q < np; ++q)
+      for (int a = 0; a < D; ++a)
+        for (index_t i = lo[a]; i <= hi[a]; ++i) {
+          const double d = g.resolved(a) ? g.centre(a, i) - ys[q][a] : 0.0;
+          d2[q][a][i - lo[a]] = s[q] != 0 ? d * d : 2 * cut2;  // inactive points never count
+          if constexpr (Derived::separable) fac[q][a][i - lo[a]] = self().factor(d * d);
+        }
+    const auto weight = [&](int q, double r2, index_t i, index_t j, index_t kk) {
+      if constexpr (Derived::separable) {
+        double f = fac[q][0][i];
+        if constexpr (D >= 2) f *= fac[q][1][j];
+        if constexpr (D == 3) f *= fac[q][2][kk];
+        (void)r2;
+        return s[q] * f;
+      } else {
+        (void)i, (void)j, (void)kk;
+        return s[q] * self().shape(r2);
+      }
+    };
+    const index_t n0 = g.n[0], m0 = hi[0] - lo[0] + 1;
+    const index_t m2 = D == 3 ? hi[D - 1] - lo[D - 1] + 1 : 1;
+    for (index_t kk = 0; kk < m2; ++kk)
+      for (index_t j = 0; j <= hi[1] - lo[1]; ++j) {
+        std::array<double, 8> row{};
+        bool any = false;
+        for (int q = 0; q < np; ++q) {
+          row[q] = d2[q][1][j] + (D == 3 ? d2[q][D - 1][kk] : 0.0);
+          any = any || row[q] < cut2;
+        }
+        if (!any) continue;
+        const index_t base =
+            (D == 3 ? ((lo[D - 1] + kk) * g.n[1] + lo[1] + j) : (lo[1] + j)) * n0 + lo[0];
+        for (index_t i = 0; i < m0; ++i) {
+          double w = 0;
+          for (int q = 0; q < np; ++q)
+            if (const double r2 = row[q] + d2[q][0][i]; r2 < cut2) w += weight(q, r2, i, j, kk);
+          if (w != 0) visit(base + i, w);
+        }
+      }
   }
 
   using Rule = std::pair<std::array<double, 8>, std::array<double, 8>>;
@@ -321,6 +370,8 @@ struct RadialKernel {
 struct Lucy : detail::RadialKernel<Lucy> {
   double c = 1;  ///< cut-off radius
   static constexpr const char* name = "lucy";
+  static constexpr bool separable = false;
+  [[nodiscard]] double factor(double) const { return 1; }
 
   Lucy() = default;
   explicit Lucy(double cutoff_radius, int points = 4) : c(cutoff_radius) { line_points = points; }
@@ -349,6 +400,8 @@ struct Gauss : detail::RadialKernel<Gauss> {
   double w = 1;    ///< standard deviation
   double cut = 3;  ///< cut-off in units of w
   static constexpr const char* name = "gauss";
+  static constexpr bool separable = true;  ///< exp(-r²/2w²) = Π_a exp(-d_a²/2w²)
+  [[nodiscard]] double factor(double d2) const { return std::exp(-0.5 * d2 / (w * w)); }
 
   Gauss() = default;
   explicit Gauss(double width, double cutoff_in_widths = 3, int points = 4)
