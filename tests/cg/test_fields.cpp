@@ -13,6 +13,10 @@
 #include "cg_test_util.hpp"
 #include "lbdem/cg.hpp"
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace {
 
 using namespace lbdem::cg;
@@ -538,6 +542,51 @@ TEST(SimpleShear, DisksIn2D) {
     EXPECT_NEAR(t("T", i), 0.0, 1e-13);
     EXPECT_NEAR(t("phi", i), std::numbers::pi * 0.45 * 0.45, 1e-14);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Threads, OneAndTwoThreadsGiveTheSameFields) {
+#if defined(_OPENMP)
+  const auto p = sheared_lattice(0.5, 0.1, 17);
+  const cgtest::Column col;
+  const int before = omp_get_max_threads();
+  FieldTable t[2], s[2];
+  for (int k = 0; k < 2; ++k) {
+    omp_set_num_threads(k + 1);
+    t[k] = run<XYZ>(p, Contacts<3>{}, {0.3, 0.3, 0.3}, {10.3, 10.3, 10.3}, 2.0, Box{});
+    s[k] = run<Z, Lucy, RheologyFields>(col.p, col.c, {0, 0, 0}, {3, 3, 12}, 0.25, Lucy(2.0), {},
+                                        0b011);
+  }
+  omp_set_num_threads(before);
+  for (std::size_t q = 0; q < t[0].data.size(); ++q)
+    EXPECT_NEAR(t[0].data[q], t[1].data[q], 1e-12 * (1 + std::abs(t[0].data[q])));
+  for (std::size_t q = 0; q < s[0].data.size(); ++q)
+    EXPECT_NEAR(s[0].data[q], s[1].data[q], 1e-12 * (1 + std::abs(s[0].data[q])));
+#else
+  GTEST_SKIP() << "built without OpenMP";
+#endif
+}
+
+TEST(ContactStress, TwoLinePointsAreEnoughForShortBranches) {
+  // Contact line (length L = d/2) against a Gaussian of width w = d: the 2-point rule's error
+  // is L^4 f/(4320 f) ~ 3 (L/w)^4 / 4320 = 4.3e-5 relative (quoted in performance-cg.md).
+  Particles<3> p;
+  p.add({1, 1, 1}, {0, 0, 0}, 0.5, 1);
+  p.add({2, 1, 1}, {0, 0, 0}, 0.5, 1);
+  Contacts<3> c;
+  c.add(0, 1, {1.5, 1, 1}, {-3.0, 0, 0});
+  const auto a = run<X>(p, c, {-4, 0, 0}, {7, 3, 3}, 0.1, Gauss(1.0, 4.0, 2));
+  const auto b = run<X>(p, c, {-4, 0, 0}, {7, 3, 3}, 0.1, Gauss(1.0, 4.0, 8));
+  double worst = 0, peak = 0;
+  for (index_t i = 0; i < a.n; ++i) {
+    worst = std::max(worst, std::abs(a("sc_xx", i) - b("sc_xx", i)));
+    peak = std::max(peak, std::abs(b("sc_xx", i)));
+  }
+  std::printf("  line points 2 vs 8 (L = w/2): max relative difference %.2e\n", worst / peak);
+  EXPECT_LT(worst / peak, 1e-4);
 }
 
 }  // namespace
