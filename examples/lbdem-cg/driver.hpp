@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -43,8 +44,10 @@ inline unsigned axes_mask(const std::string& flag, const std::string& s, int dim
   return m;
 }
 
+/// One series (or one snapshot): fields, averages, fits, summary in o.out. Returns the time
+/// average (for an ensemble) and the grid it lives on.
 template <int D, class Coords, class Kernel>
-int run_series(const Options& o, const Kernel& kernel) {
+cg::FieldTable run_series(const Options& o, const Kernel& kernel, cg::Grid<D>& grid_out) {
   std::vector<cg::SeriesEntry> series;
   if (!o.series.empty()) {
     series = cg::read_series(o.series);
@@ -201,6 +204,39 @@ int run_series(const Options& o, const Kernel& kernel) {
                "summary.json\n",
                series.size(), static_cast<long long>(engine.grid().size()), Kernel::name,
                o.out.c_str());
+  grid_out = engine.grid();
+  return avg.mean();
+}
+
+/// Several series (runs of an ensemble) on one grid: each run's outputs in out/run_K, and the
+/// ensemble mean of the runs' time averages with its standard error (runs are independent).
+template <int D, class Coords, class Kernel>
+int run_all(const Options& o, const Kernel& kernel) {
+  cg::Grid<D> grid;
+  if (o.ensemble.empty()) {
+    run_series<D, Coords>(o, kernel, grid);
+    return 0;
+  }
+  lbdem::require(!o.lo.empty() && !o.hi.empty(),
+                 "lbdem-cg: --ensemble needs --lo and --hi so that every run uses the same grid");
+  std::vector<std::string> runs;
+  std::stringstream ss(o.ensemble);
+  for (std::string item; std::getline(ss, item, ',');)
+    if (!item.empty()) runs.push_back(item);
+  lbdem::require(runs.size() >= 2, "lbdem-cg: --ensemble '", o.ensemble, "' names ", runs.size(),
+                 " series index file(s), need at least 2");
+  cg::FieldAverage ensemble;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    Options ok = o;
+    ok.ensemble.clear();
+    ok.series = runs[k];
+    ok.out = o.out + "/run_" + std::to_string(k);
+    ensemble.add(run_series<D, Coords>(ok, kernel, grid));
+  }
+  cg::FieldCsv<D>(o.out + "/ensemble_mean.csv", grid).write(0.0, ensemble.mean());
+  cg::FieldCsv<D>(o.out + "/ensemble_stderr.csv", grid).write(0.0, ensemble.standard_error());
+  std::fprintf(stderr, "lbdem-cg: ensemble of %zu runs -> %s/ensemble_{mean,stderr}.csv\n",
+               runs.size(), o.out.c_str());
   return 0;
 }
 
@@ -208,11 +244,11 @@ int run_series(const Options& o, const Kernel& kernel) {
 template <int D, class Coords>
 int run_kernel(const Options& o) {
   const double w = o.width > 0 ? o.width : o.cell;
-  if (o.kernel == "box") return run_series<D, Coords>(o, cg::Box{o.stencil});
+  if (o.kernel == "box") return run_all<D, Coords>(o, cg::Box{o.stencil});
   if (o.kernel == "box-centre")
-    return run_series<D, Coords>(o, cg::Box{o.stencil, cg::Box::Volume::centre});
-  if (o.kernel == "lucy") return run_series<D, Coords>(o, cg::Lucy(w, o.line_points));
-  if (o.kernel == "gauss") return run_series<D, Coords>(o, cg::Gauss(w, o.cutoff, o.line_points));
+    return run_all<D, Coords>(o, cg::Box{o.stencil, cg::Box::Volume::centre});
+  if (o.kernel == "lucy") return run_all<D, Coords>(o, cg::Lucy(w, o.line_points));
+  if (o.kernel == "gauss") return run_all<D, Coords>(o, cg::Gauss(w, o.cutoff, o.line_points));
   throw lbdem::InputError("lbdem: lbdem-cg: --kernel '" + o.kernel +
                           "' is not one of box, box-centre, lucy, gauss");
 }

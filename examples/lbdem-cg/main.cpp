@@ -42,6 +42,8 @@ lbdem::io::CommandLine command_line(Options& o) {
       "mu = mu_c (1 + a G^1/2), phi = phi_c (1 - b G^1/2).");
   cli.option("--series", o.series,
              "series index CSV: t,particles[,contacts] (paths relative to it)")
+      .option("--ensemble", o.ensemble,
+              "comma-separated series index files of independent runs (needs --lo, --hi)")
       .option("--particles", o.particles, "one particles CSV (instead of --series)")
       .option("--contacts", o.contacts, "contacts CSV for --particles")
       .option("--dim", o.dim, "2 (disks) or 3 (spheres)")
@@ -76,10 +78,11 @@ lbdem::io::CommandLine command_line(Options& o) {
 bool parse(int argc, char** argv, Options& o, lbdem::io::Json* inputs) {
   auto cli = command_line(o);
   if (!cli.parse(argc, argv)) return false;
-  lbdem::require(!o.series.empty() || !o.particles.empty(),
-                 "lbdem-cg: give --series FILE or --particles FILE (see --help)");
-  lbdem::require(o.series.empty() || o.particles.empty(),
-                 "lbdem-cg: --series and --particles exclude each other");
+  const int inputs_given =
+      (o.series.empty() ? 0 : 1) + (o.particles.empty() ? 0 : 1) + (o.ensemble.empty() ? 0 : 1);
+  lbdem::require(inputs_given == 1,
+                 "lbdem-cg: give exactly one of --series FILE, --ensemble "
+                 "FILE,FILE,... or --particles FILE (see --help)");
   lbdem::require(o.dim == 2 || o.dim == 3, "lbdem-cg: --dim ", o.dim, " must be 2 or 3");
   if (inputs != nullptr) *inputs = cli.to_json();
   return true;

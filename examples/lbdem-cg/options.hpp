@@ -9,7 +9,7 @@
 namespace lbdem_cg {
 
 struct Options {
-  std::string series, particles, contacts, out = "out/cg";
+  std::string series, particles, contacts, ensemble, out = "out/cg";
   int dim = 3;
   std::string coords = "xz", kernel = "box", periodic;
   double cell = 0.9, width = 0, cutoff = 3;

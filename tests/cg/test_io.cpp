@@ -138,7 +138,8 @@ TEST(Output, CsvHasAHeaderAndOneRowPerRveAndVtiIsImageData) {
   write_vti((d / "f.vti").string(), cg.grid(), t);
   std::stringstream vti;
   vti << std::ifstream(d / "f.vti").rdbuf();
-  EXPECT_NE(vti.str().find("WholeExtent=\"0 0 0 0 0 6\""), std::string::npos) << vti.str().substr(0, 400);
+  EXPECT_NE(vti.str().find("WholeExtent=\"0 0 0 0 0 6\""), std::string::npos)
+      << vti.str().substr(0, 400);
   EXPECT_NE(vti.str().find("Name=\"mu\""), std::string::npos);
   EXPECT_EQ(vti.str().find("nan"), std::string::npos);
 }
@@ -197,6 +198,19 @@ TEST(Tool, RunsASeriesAndWritesFieldsAveragesAndFits) {
   }
   EXPECT_EQ(k, 12);
   EXPECT_NE(slurp(out / "fits.csv").find("G_Y,1e-05"), std::string::npos);
+  // An ensemble of two copies of the run: the ensemble mean is the run's mean, its standard
+  // error 0; without --lo/--hi the grids could differ, which is refused.
+  const auto ens = d / "ens";
+  const std::string idx2 = (d / "index.csv").string() + "," + (d / "index.csv").string();
+  ASSERT_EQ(tool("--ensemble " + idx2 + " --coords z --cell 1 --periodic xy --lo 0,0,0 " +
+                     "--hi 3,3,12 --eta-f 1e-3 --GY 1e-5 --out " + ens.string(),
+                 d / "log2.txt"),
+            0)
+      << slurp(d / "log2.txt");
+  EXPECT_EQ(slurp(ens / "ensemble_mean.csv"), slurp(out / "mean.csv"));
+  EXPECT_TRUE(fs::exists(ens / "run_1" / "fits.csv"));
+  EXPECT_EQ(tool("--ensemble " + idx2 + " --coords z", d / "log3.txt"), 2);
+  EXPECT_NE(slurp(d / "log3.txt").find("--ensemble needs --lo and --hi"), std::string::npos);
 }
 
 TEST(Tool, HelpAndBadInputGiveClearMessages) {

@@ -224,6 +224,15 @@ TEST(FieldAverage, MeanAndStandardErrorPerValueSkippingUndefined) {
   EXPECT_NEAR(se("mu", 0), 0.5 / std::sqrt(2000.0), 0.1 * 0.5 / std::sqrt(2000.0));
   EXPECT_DOUBLE_EQ(m("mu", 1), 3.0);
   EXPECT_EQ(avg.count()[1], 1000);
+  // Identical samples of a large value: the standard error is exactly 0 (no cancellation).
+  FieldAverage same;
+  for (int s = 0; s < 7; ++s) {
+    FieldTable u(1);
+    u.at(u.add("rho"), 0) = 2480.123456789;
+    same.add(u);
+  }
+  EXPECT_EQ(same.standard_error()("rho", 0), 0.0);
+  EXPECT_EQ(same.mean()("rho", 0), 2480.123456789);
   // Never defined -> undefined, stored as 0.
   FieldAverage none;
   FieldTable t(1);

@@ -17,8 +17,8 @@ class FieldAverage {
   void add(const FieldTable& t) {
     if (count_.empty()) {
       proto_ = t;
-      sum_.assign(t.data.size(), 0.0);
-      sum2_.assign(t.data.size(), 0.0);
+      mean_.assign(t.data.size(), 0.0);
+      m2_.assign(t.data.size(), 0.0);
       count_.assign(t.data.size(), 0);
     }
     require(t.n == proto_.n && t.names == proto_.names, "cg::FieldAverage: table with ", t.n,
@@ -27,10 +27,12 @@ class FieldAverage {
     for (index_t k = 0; k < t.columns(); ++k)
       for (index_t i = 0; i < t.n; ++i)
         if (t.defined(k, i)) {
+          // Welford's update: the variance never comes from a difference of large sums.
           const auto q = static_cast<std::size_t>(k * t.n + i);
-          sum_[q] += t.data[q];
-          sum2_[q] += t.data[q] * t.data[q];
           count_[q] += 1;
+          const double delta = t.data[q] - mean_[q];
+          mean_[q] += delta / static_cast<double>(count_[q]);
+          m2_[q] += delta * (t.data[q] - mean_[q]);
         }
     ++samples_;
   }
@@ -47,16 +49,13 @@ class FieldAverage {
     FieldTable t(proto_.n);
     for (index_t k = 0; k < proto_.columns(); ++k) t.add(proto_.names[k], 0);
     t.missing.assign(t.data.size(), 0);
-    for (std::size_t q = 0; q < sum_.size(); ++q) {
+    for (std::size_t q = 0; q < mean_.size(); ++q) {
       const double n = static_cast<double>(count_[q]);
       t.missing[q] = (se ? n < 2 : n < 1) ? 1 : 0;
-      if (!se) {
-        t.data[q] = n > 0 ? sum_[q] / n : 0.0;
-      } else if (n > 1) {
-        const double m = sum_[q] / n;
-        const double var = std::max(0.0, (sum2_[q] - n * m * m) / (n - 1));
-        t.data[q] = std::sqrt(var / n);
-      }
+      if (!se)
+        t.data[q] = n > 0 ? mean_[q] : 0.0;
+      else if (n > 1)
+        t.data[q] = std::sqrt(m2_[q] / (n - 1) / n);
     }
     return t;
   }
@@ -67,7 +66,7 @@ class FieldAverage {
 
  private:
   FieldTable proto_;
-  std::vector<double> sum_, sum2_;
+  std::vector<double> mean_, m2_;  ///< running mean and Σ (x - mean)² (Welford)
   std::vector<index_t> count_;
   index_t samples_ = 0;
 };
