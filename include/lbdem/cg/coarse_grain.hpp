@@ -101,7 +101,9 @@ class CoarseGrain {
       const auto j = static_cast<index_t>(c.j[k]);
       if (j < 0) continue;
       bool loaded = false;
-      for (int a = 0; a < D; ++a) loaded = loaded || c.force.c[a][k] != T(0);
+      for (int a = 0; a < D; ++a)
+        loaded = loaded || c.force.c[a][k] != T(0) ||
+                 (!c.force_extra.empty() && c.force_extra.c[a][k] != T(0));
       if (!loaded) continue;
       ncontacts_[static_cast<std::size_t>(c.i[k])] += 1;
       ncontacts_[static_cast<std::size_t>(j)] += 1;
@@ -165,11 +167,13 @@ class CoarseGrain {
         for (int a = 0; a < D; ++a) {
           cp[a] = c.point.c[a][k];
           f[a] = c.force.c[a][k];
+          if (!c.force_extra.empty()) f[a] += c.force_extra.c[a][k];
         }
         const auto i = static_cast<index_t>(c.i[k]);
         const auto j = static_cast<index_t>(c.j[k]);
-        line(g, buf, cp, f, branch(p, c.branch_i, i, k, cp), 1.0);
-        if (j >= 0) line(g, buf, cp, f, branch(p, c.branch_j, j, k, cp), -1.0);
+        const double bs = c.branch_to_contact ? -1.0 : 1.0;
+        line(g, buf, cp, f, branch(p, c.branch_i, bs, i, k, cp), 1.0);
+        if (j >= 0) line(g, buf, cp, f, branch(p, c.branch_j, bs, j, k, cp), -1.0);
       }
     }
     // Reduce the thread copies into the first, in parallel over cells.
@@ -186,12 +190,12 @@ class CoarseGrain {
 
  private:
   /// Branch vector from the contact point to a particle centre: given, or from the positions.
-  static Point<D> branch(const ParticleView<T, D>& p, const StridedVec<T, D>& given,
+  static Point<D> branch(const ParticleView<T, D>& p, const StridedVec<T, D>& given, double sign,
                          index_t particle, index_t k, const Point<D>& cp) {
     Point<D> b;
     for (int a = 0; a < D; ++a)
       b[a] = given.empty() ? static_cast<double>(p.x.c[a][particle]) - cp[a]
-                           : static_cast<double>(given.c[a][k]);
+                           : sign * static_cast<double>(given.c[a][k]);
     return b;
   }
 

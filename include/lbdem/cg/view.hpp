@@ -60,15 +60,20 @@ struct ParticleView {
 };
 
 /// Contacts. Contact k acts between particle i[k] and particle j[k] (j[k] < 0: a wall or other
-/// external body) at contact point point[k]; force[k] is the force ON particle i (the force on
-/// j is its negative). Branch vectors from the contact point to the centres are taken from the
-/// positions unless branch_i / branch_j are given (needed across periodic boundaries).
+/// external body) at contact point point[k]; force[k] (+ force_extra[k] if given, e.g. normal
+/// and tangential parts kept apart by the solver) is the force ON particle i (the force on j is
+/// its negative). Branch vectors are taken from the positions unless branch_i / branch_j are
+/// given (needed across periodic boundaries); they run from the contact point to the centres
+/// (x - c), or from the centres to the contact point (c - x, as lbdem::dem exports them) when
+/// branch_to_contact is set.
 template <Real T, int D, class Index = index_t>
 struct ContactView {
   index_t n = 0;
   Strided<Index> i, j;
   StridedVec<T, D> point, force;
-  StridedVec<T, D> branch_i, branch_j;  ///< optional: x_i - c and x_j - c
+  StridedVec<T, D> force_extra;         ///< optional second part of the force, added
+  StridedVec<T, D> branch_i, branch_j;  ///< optional: x_i - c and x_j - c (see below)
+  bool branch_to_contact = false;       ///< true: the given branches are c - x_i and c - x_j
 
   void validate(index_t n_particles) const {
     require(n >= 0, "cg::ContactView: contact count ", n, " must be >= 0");
