@@ -590,3 +590,24 @@ TEST(ContactStress, TwoLinePointsAreEnoughForShortBranches) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SimpleShear, GradientWrapsAcrossAPeriodicAxis) {
+  // v_y = A sin(2π x / L) on a lattice periodic in x: with the wrap, the edge RVEs get the same
+  // central difference as the interior ones (the field is periodic, so every RVE is alike up to
+  // the phase), i.e. |∂_x v_y| matches the analytic central difference everywhere.
+  auto p = cubic_lattice(0, 12, 1.0, 0.45, 1.0);
+  const double A = 0.2, L = 12, k = 2 * std::numbers::pi / L;
+  for (index_t q = 0; q < p.size(); ++q) p.v[1][q] = A * std::sin(k * p.x[0][q]);
+  const auto t = run<X>(p, Contacts<3>{}, {0, 0, 0}, {12, 12, 12}, 2.0, Box{}, {}, 0b001);
+  for (index_t i = 0; i < t.n; ++i) {
+    // RVE mean of v_y over the two layers x_c ± ½: A sin(k x_c) cos(k/2); central difference
+    // over ±h = 2: that times sin(2k)/2.
+    const double xc = 2.0 * (i + 0.5);
+    const double expect = A * std::cos(k / 2) * std::cos(k * xc) * std::sin(2 * k) / 2;
+    EXPECT_NEAR(t("gradv_xy", i), expect, 1e-12) << i;
+  }
+}
+
+}  // namespace

@@ -3,7 +3,8 @@
 //   StandardFields  φ, ρ, number density n, mean diameter d, velocity v = Σ m v ψ / ρ, granular
 //                   temperature T = Σ ψ |v_p - v|² / (D Σ ψ) (per-particle mean, DESIGN §7),
 //                   contact stress σ^c = Σ f ⊗ b ∫ψ, kinetic stress σ^k = Σ m ψ δv ⊗ δv,
-//                   velocity gradient ∂_a v_b (central differences of the RVE velocities),
+//                   velocity gradient ∂_a v_b (central differences of the RVE velocities,
+//                   one-sided at a non-periodic edge, wrapped across a periodic one),
 //                   strain rate γ̇ = sqrt(2 D'_ab D'_ab) (simple shear of rate γ̇ gives γ̇) and Z_c.
 //   RheologyFields  adds P = tr σ / D, τ = sqrt(½ τ_ab τ_ab) (σ = σ^c + σ^k, symmetric part),
 //                   μ = τ/P, η = τ/γ̇, Θ = T ρ_s/P, I, J, St, λ(St), G and the state.
@@ -148,14 +149,18 @@ struct StandardFields {
       bool ok = true;
       for (int a = 0; a < D; ++a) {
         if (!g.resolved(a) || g.n[a] == 1) continue;  // averaged direction: no gradient
-        const index_t st = g.stride(a);
-        const bool has_m = ijk[a] > 0 && !(t.flags[c - st] & empty);
-        const bool has_p = ijk[a] + 1 < g.n[a] && !(t.flags[c + st] & empty);
+        // Neighbours along a; across the boundary of a periodic axis they wrap around.
+        const index_t st = g.stride(a), na = g.n[a];
+        const bool wrap = g.is_periodic(a) && na > 2;
+        const index_t cm0 = ijk[a] > 0 ? c - st : (wrap ? c + (na - 1) * st : -1);
+        const index_t cp0 = ijk[a] + 1 < na ? c + st : (wrap ? c - (na - 1) * st : -1);
+        const bool has_m = cm0 >= 0 && !(t.flags[cm0] & empty);
+        const bool has_p = cp0 >= 0 && !(t.flags[cp0] & empty);
         if (!has_m && !has_p) {
           ok = false;
           break;
         }
-        const index_t cm = has_m ? c - st : c, cp = has_p ? c + st : c;
+        const index_t cm = has_m ? cm0 : c, cp = has_p ? cp0 : c;
         const double dx = g.h[a] * static_cast<double>((has_m ? 1 : 0) + (has_p ? 1 : 0));
         for (int b = 0; b < D; ++b) grad[a][b] = (t.at(c_v + b, cp) - t.at(c_v + b, cm)) / dx;
       }
