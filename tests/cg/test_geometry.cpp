@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -83,9 +84,8 @@ TEST(SphereCornerVolume, TwoPlaneClosedFormMatches30DigitQuadrature) {
   }
 }
 
-TEST(SphereCornerVolume, ComplementIdentitiesHoldToQuadratureAccuracy) {
-  // C(a,b,c) + C(-a,b,c) = C(∞,b,c) and C(∞,b,c) + C(∞,-b,c) = C(∞,∞,c): different breakpoint
-  // structures on each side, so these check the quadrature, not just symmetry.
+TEST(SphereCornerVolume, ComplementIdentitiesHold) {
+  // C(a,b,c) + C(-a,b,c) = C(∞,b,c) and C(∞,b,c) + C(∞,-b,c) = C(∞,∞,c).
   const double r = 1.0, v = 4.0 / 3.0 * pi;
   std::mt19937 gen(3);
   std::uniform_real_distribution<double> u(-0.99, 0.99);
@@ -99,6 +99,25 @@ TEST(SphereCornerVolume, ComplementIdentitiesHoldToQuadratureAccuracy) {
     const double hc = r + c;
     EXPECT_NEAR(s2, pi * hc * hc * (3 * r - hc) / 3, 1e-9 * v);
   }
+}
+
+TEST(SphereCornerVolume, ClosedFormsMatchAdaptiveSliceQuadrature) {
+  // Two independent routes: the closed forms (caps, two planes, octant) against adaptive
+  // Gauss-Legendre over slices of the closed-form disk-corner area, 3000 random corners incl.
+  // every sign pattern and near-tangent limits.
+  std::mt19937 gen(31);
+  std::uniform_real_distribution<double> u(-0.999, 0.999);
+  double worst = 0;
+  for (int k = 0; k < 3000; ++k) {
+    double a = u(gen), b = u(gen), c = u(gen);
+    if (k % 10 == 0) b = std::copysign(1 - 1e-7, b);  // close to tangency
+    const double an = geom::sphere_corner_volume(0.8, 0.8 * a, 0.8 * b, 0.8 * c);
+    const double qu = geom::detail::sphere_corner_volume_by_slices(0.8, 0.8 * a, 0.8 * b, 0.8 * c);
+    worst = std::max(worst, std::abs(an - qu));
+    EXPECT_NEAR(an, qu, 1e-10) << a << " " << b << " " << c;
+  }
+  std::printf("  sphere corner: closed form vs slice quadrature, max difference %.2e r^3\n",
+              worst / (0.8 * 0.8 * 0.8));
 }
 
 TEST(SphereCornerVolume, MatchesIndependentSliceIntegration) {

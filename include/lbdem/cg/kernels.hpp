@@ -135,8 +135,8 @@ struct Box {
         for (index_t j = 0; j <= m[1]; ++j)
           for (index_t i = 0; i <= m[0]; ++i)
             cm[i + s1 * j + s2 * k] = geom::sphere_corner_volume(r, u[0][i], u[1][j], u[2][k]);
-      // Quadrature error (~1e-12 r³) can leave a barely touched cell slightly negative: drop
-      // those and rescale the rest so that the parts still add up to the particle inside.
+      // Rounding can leave a barely touched cell slightly negative: drop those and rescale the
+      // rest so that the parts still add up to the particle inside.
       std::array<double, 7 * 7 * 7> cv{};
       double total = 0, positive = 0;
       for (index_t k = 0; k < m[2]; ++k)

@@ -4,12 +4,10 @@
 // by inclusion-exclusion over the cell's corners (so the parts add up to the whole particle to
 // rounding); and the fraction of a segment inside a cell for contact-stress line integrals.
 //
-// The disk-corner area is closed form. The sphere-corner volume integrates that area over slices
-// x = R sin θ (the slice radius R cos θ is then analytic in θ): the integrand is analytic between
-// the breakpoints where the slice radius meets |b|, |c| or sqrt(b^2 + c^2); each piece is mapped by
-// u -> 3u^2 - 2u^3 (which turns the (θ - θ0)^(3/2) edge behaviour into an analytic one) and
-// integrated by 8-point Gauss-Legendre with adaptive bisection (accuracy ~1e-14 R^3: see
-// tests/cg/test_geometry.cpp).
+// Both are closed forms: the disk-corner area directly; the sphere by integrating circular
+// segments over slices analytically (caps, two-plane volumes, and the octant beyond a corner),
+// with atan2 forms that stay accurate at tangency. A slice-quadrature version is kept as an
+// independent check (detail::sphere_corner_volume_by_slices; tests/cg/test_geometry.cpp).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -60,52 +58,116 @@ inline double disk_corner_area(double r, double b, double c) {
   return chord + c * inner + sgn * outer;
 }
 
+namespace detail {
+/// Φ_s(z) = ∫ A dz of the circular segment A = ρ² acos(-s/ρ) + s sqrt(ρ² - s²) (the part of
+/// the disk of radius ρ, ρ² = 1 - z², below the chord at s), for |z| <= k = sqrt(1 - s²); by
+/// parts:
+///   (z - z³/3) acos(-s/ρ) + s (k² + 2)/3 asin(z/k) + (2/3) s z sqrt(k² - z²)
+///   - (2/3) atan(s z / sqrt(k² - z²)),
+/// with S = sqrt(k² - z²) = sqrt(ρ² - s²) from (k - z)(k + z): acos(-s/ρ) = atan2(S, -s) and
+/// asin(z/k) = atan2(z, S) stay accurate at the tangency z = ±k, where acos/asin lose half the
+/// digits.
+inline double segment_antiderivative(double s, double k, double z) {
+  z = std::clamp(z, -k, k);
+  const double S = std::sqrt(std::max(0.0, (k - z) * (k + z)));
+  const double ac = s == 0 ? 0.5 * std::numbers::pi : std::atan2(S, -s);  // atan2(0, -0) = π
+  return (z - z * z * z / 3) * ac + s * (k * k + 2) / 3 * std::atan2(z, S) + 2.0 / 3.0 * s * z * S -
+         2.0 / 3.0 * std::atan2(s * z, S);
+}
+inline double unit_cap(double s) {  // volume of the unit sphere in {x > s}
+  const double h = 1 - std::clamp(s, -1.0, 1.0);
+  return std::numbers::pi * h * h * (3 - h) / 3;
+}
+}  // namespace detail
+
 /// Volume of the unit sphere inside {y < b, z < c} (|b| < 1, c <= 1): closed form. Slices z
 /// carry the circular segment A = ρ² acos(-b/ρ) + b sqrt(ρ² - b²), ρ² = 1 - z², for |z| < k =
-/// sqrt(1 - b²) (else the whole disk for b > 0, nothing for b < 0); its antiderivative (by parts)
-///   Φ(z) = (z - z³/3) acos(-b/ρ) + b (k² + 2)/3 asin(z/k) + (2/3) b z sqrt(k² - z²)
-///          - (2/3) atan(b z / sqrt(k² - z²))
-/// (checked against 30-digit quadrature in tests/cg/test_geometry.cpp).
+/// sqrt(1 - b²) (else the whole disk for b > 0, nothing for b < 0); A integrates to
+/// detail::segment_antiderivative (checked against 30-digit quadrature in
+/// tests/cg/test_geometry.cpp).
 inline double unit_sphere_two_plane_volume(double b, double c) {
   const double pi = std::numbers::pi;
+  if (b >= 1) return pi * (c - c * c * c / 3 + 2.0 / 3);  // cap below z = c
+  if (b <= -1 || c <= -1) return 0;
   const double k = std::sqrt((1 - b) * (1 + b));
-  const auto phi = [&](double z) {
-    z = std::clamp(z, -k, k);
-    // s = sqrt(ρ² - b²) from (k - z)(k + z): acos(-b/ρ) = atan2(s, -b) and asin(z/k) =
-    // atan2(z, s) stay accurate at the tangency z = ±k, where acos/asin lose half the digits.
-    const double s = std::sqrt(std::max(0.0, (k - z) * (k + z)));
-    const double ac = b == 0 ? 0.5 * pi : std::atan2(s, -b);  // atan2(0, -0) would give π
-    return (z - z * z * z / 3) * ac + b * (k * k + 2) / 3 * std::atan2(z, s) +
-           2.0 / 3.0 * b * z * s - 2.0 / 3.0 * std::atan2(b * z, s);
-  };
+  const auto phi = [&](double z) { return detail::segment_antiderivative(b, k, z); };
   const auto disk = [&](double z0, double z1) {  // ∫ π (1 - z²) over [z0, z1] if b > 0
     if (b <= 0 || z1 <= z0) return 0.0;
     return pi * ((z1 - z1 * z1 * z1 / 3) - (z0 - z0 * z0 * z0 / 3));
   };
+  c = std::min(c, 1.0);
   double v = disk(-1, std::min(c, -k));
   if (c > -k) v += phi(c) - phi(-k);
   if (c > k) v += disk(k, c);
   return v;
 }
 
-/// Volume of the sphere of radius r centred at the origin inside {x < a, y < b, z < c}.
+/// Volume of the unit sphere inside {x > a, y > b, z > c} for a, b, c >= 0: closed form.
+/// Slices x carry the disk corner beyond (b, c),
+///   Q = ½ρ²(3π/2 - acos(-c/ρ) - acos(-b/ρ)) - ½ c sqrt(ρ² - c²) - ½ b sqrt(ρ² - b²) + b c,
+/// for x < sqrt(1 - b² - c²); with Φ_s = ∫ [ρ² acos(-s/ρ) + s sqrt(ρ² - s²)] the square roots
+/// cancel: ∫ Q = ¾π (x - x³/3) - ½ (Φ_b + Φ_c) + b c x.
+inline double unit_sphere_octant_volume(double a, double b, double c) {
+  const double e = 1 - b * b - c * c;
+  if (a * a >= e) return 0;
+  const double xm = std::sqrt(e), kb = std::sqrt((1 - b) * (1 + b)),
+               kc = std::sqrt((1 - c) * (1 + c));
+  const auto F = [&](double x) {
+    return 0.75 * std::numbers::pi * (x - x * x * x / 3) -
+           0.5 * (detail::segment_antiderivative(b, kb, x) +
+                  detail::segment_antiderivative(c, kc, x)) +
+           b * c * x;
+  };
+  return std::max(0.0, F(xm) - F(a));
+}
+
+/// Volume of the unit sphere inside {x < a, y < b, z < c}, |a|, |b|, |c| < 1: closed form, by
+/// reflecting negative limits ({x < a} = {y < b, z < c} minus {x > a}) and inclusion-exclusion
+/// of caps, two-plane volumes and the octant beyond (a, b, c) for non-negative limits.
+inline double unit_sphere_corner_volume(double a, double b, double c) {
+  if (a < 0) return unit_sphere_two_plane_volume(b, c) - unit_sphere_corner_volume(-a, b, c);
+  if (b < 0) return unit_sphere_two_plane_volume(a, c) - unit_sphere_corner_volume(a, -b, c);
+  if (c < 0) return unit_sphere_two_plane_volume(a, b) - unit_sphere_corner_volume(a, b, -c);
+  const auto e = [](double s, double t) { return unit_sphere_two_plane_volume(-s, -t); };
+  return 4.0 / 3.0 * std::numbers::pi - detail::unit_cap(a) - detail::unit_cap(b) -
+         detail::unit_cap(c) + e(a, b) + e(a, c) + e(b, c) - unit_sphere_octant_volume(a, b, c);
+}
+
+/// Volume of the sphere of radius r centred at the origin inside {x < a, y < b, z < c}: closed
+/// forms for every number of cutting planes.
 inline double sphere_corner_volume(double r, double a, double b, double c) {
   if (r <= 0 || a <= -r || b <= -r || c <= -r) return 0;
   a = std::min(a, r);
   b = std::min(b, r);
   c = std::min(c, r);
   const int cut = (a < r) + (b < r) + (c < r);
-  const double pi = std::numbers::pi;
-  if (cut == 0) return 4.0 / 3.0 * pi * r * r * r;
+  const double pi = std::numbers::pi, r3 = r * r * r;
+  if (cut == 0) return 4.0 / 3.0 * pi * r3;
   if (cut == 1) {  // a spherical cap of height hc
     const double hc = r + std::min({a, b, c});
     return pi * hc * hc * (3 * r - hc) / 3;
   }
+  if (cut == 2) {
+    if (a < b) std::swap(a, b);  // a is the uncut limit
+    if (a < c) std::swap(a, c);
+    return r3 * unit_sphere_two_plane_volume(b / r, c / r);
+  }
+  return r3 * unit_sphere_corner_volume(a / r, b / r, c / r);
+}
+
+namespace detail {
+/// The same volume by integrating the disk-corner area over slices (adaptive Gauss-Legendre,
+/// ~1e-12 r³): an independent check of the closed forms, used by the tests.
+inline double sphere_corner_volume_by_slices(double r, double a, double b, double c) {
+  if (r <= 0 || a <= -r || b <= -r || c <= -r) return 0;
+  a = std::min(a, r);
+  b = std::min(b, r);
+  c = std::min(c, r);
+  const double pi = std::numbers::pi;
   // Integrate slices along the axis with the largest limit (b, c are the slice's corner) so that
   // a cut along that axis is rarely needed.
   if (a < b) std::swap(a, b);
   if (a < c) std::swap(a, c);
-  if (cut == 2) return r * r * r * unit_sphere_two_plane_volume(b / r, c / r);
   // Slices x = r sin θ (so the slice radius r cos θ is analytic in θ), split at the breakpoints:
   // where the slice circle touches the line y = b or z = c (the area then has a (θ - θ0)^(3/2)
   // term: that end of the piece is graded by a square map) or passes through the corner (b, c)
@@ -181,6 +243,8 @@ inline double sphere_corner_volume(double r, double a, double b, double c) {
   }
   return vol;
 }
+
+}  // namespace detail
 
 /// Corner measure in D dimensions (disk area in 2D, sphere volume in 3D).
 template <int D>
