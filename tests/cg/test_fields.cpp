@@ -279,7 +279,7 @@ TEST(StaticPacking, PressureEqualsTheWeightAboveAndMomentumBalances) {
 
 // --- conservation -------------------------------------------------------------------------------
 
-TEST(Conservation, IntegralsOfMassAndMomentumEqualParticleTotals) {
+TEST(CgConservation, IntegralsOfMassAndMomentumEqualParticleTotals) {
   std::mt19937 gen(13);
   std::uniform_real_distribution<double> u(0.5, 9.5), v(-1, 1), rr(0.2, 0.5);
   Particles<3> p;
