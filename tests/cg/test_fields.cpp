@@ -13,6 +13,10 @@
 #include "cg_test_util.hpp"
 #include "lbdem/cg.hpp"
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace {
 
 using namespace lbdem::cg;
@@ -87,6 +91,22 @@ TEST(LatticeVolumeFraction, ExactBoxInXZAndIn2D) {
   CoarseGrain<double, 2, XY2, Box> cg({0.3, 0.3}, {6.3, 6.3}, 2.0);
   const auto t2 = cg.compute(d.view());
   for (index_t i = 0; i < t2.n; ++i) EXPECT_NEAR(t2("phi", i), pi * r * r, 1e-14);
+  // Smooth kernels in 2D (aliasing tolerance as in 3D: 3x the measured residue), on a lattice
+  // reaching beyond the cut-off around the domain.
+  Particles<2> wide;
+  for (int j = -7; j < 14; ++j)
+    for (int i = -7; i < 14; ++i) wide.add({i + 0.5, j + 0.5}, {0, 0}, r, 1.0);
+  CoarseGrain<double, 2, XY2, Gauss> cgg({0.3, 0.3}, {6.3, 6.3}, 0.5, Gauss(1.0, 5.0));
+  CoarseGrain<double, 2, XY2, Lucy> cgl({0.3, 0.3}, {6.3, 6.3}, 0.5, Lucy(3.0));
+  const auto tg = cgg.compute(wide.view()), tl = cgl.compute(wide.view());
+  double wg = 0, wl = 0;
+  for (index_t i = 0; i < tg.n; ++i) {
+    wg = std::max(wg, std::abs(tg("phi", i) / (pi * r * r) - 1));
+    wl = std::max(wl, std::abs(tl("phi", i) / (pi * r * r) - 1));
+  }
+  std::printf("  2D lattice phi: gauss w=a cut 5 %.2e, lucy c=3a %.2e\n", wg, wl);
+  EXPECT_LT(wg, 1e-5);  // measured 2.9e-6
+  EXPECT_LT(wl, 8e-3);  // measured 2.7e-3
 }
 
 // --- homogeneous simple shear --------------------------------------------------------------------
@@ -259,7 +279,7 @@ TEST(StaticPacking, PressureEqualsTheWeightAboveAndMomentumBalances) {
 
 // --- conservation -------------------------------------------------------------------------------
 
-TEST(Conservation, IntegralsOfMassAndMomentumEqualParticleTotals) {
+TEST(CgConservation, IntegralsOfMassAndMomentumEqualParticleTotals) {
   std::mt19937 gen(13);
   std::uniform_real_distribution<double> u(0.5, 9.5), v(-1, 1), rr(0.2, 0.5);
   Particles<3> p;
@@ -521,6 +541,72 @@ TEST(SimpleShear, DisksIn2D) {
     EXPECT_NEAR(t("gamma_dot", i), gd, 1e-12);
     EXPECT_NEAR(t("T", i), 0.0, 1e-13);
     EXPECT_NEAR(t("phi", i), std::numbers::pi * 0.45 * 0.45, 1e-14);
+  }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Threads, OneAndTwoThreadsGiveTheSameFields) {
+#if defined(_OPENMP)
+  const auto p = sheared_lattice(0.5, 0.1, 17);
+  const cgtest::Column col;
+  const int before = omp_get_max_threads();
+  FieldTable t[2], s[2];
+  for (int k = 0; k < 2; ++k) {
+    omp_set_num_threads(k + 1);
+    t[k] = run<XYZ>(p, Contacts<3>{}, {0.3, 0.3, 0.3}, {10.3, 10.3, 10.3}, 2.0, Box{});
+    s[k] = run<Z, Lucy, RheologyFields>(col.p, col.c, {0, 0, 0}, {3, 3, 12}, 0.25, Lucy(2.0), {},
+                                        0b011);
+  }
+  omp_set_num_threads(before);
+  for (std::size_t q = 0; q < t[0].data.size(); ++q)
+    EXPECT_NEAR(t[0].data[q], t[1].data[q], 1e-12 * (1 + std::abs(t[0].data[q])));
+  for (std::size_t q = 0; q < s[0].data.size(); ++q)
+    EXPECT_NEAR(s[0].data[q], s[1].data[q], 1e-12 * (1 + std::abs(s[0].data[q])));
+#else
+  GTEST_SKIP() << "built without OpenMP";
+#endif
+}
+
+TEST(ContactStress, TwoLinePointsAreEnoughForShortBranches) {
+  // Contact line (length L = d/2) against a Gaussian of width w = d: the 2-point rule's error
+  // is L^4 f/(4320 f) ~ 3 (L/w)^4 / 4320 = 4.3e-5 relative (quoted in performance-cg.md).
+  Particles<3> p;
+  p.add({1, 1, 1}, {0, 0, 0}, 0.5, 1);
+  p.add({2, 1, 1}, {0, 0, 0}, 0.5, 1);
+  Contacts<3> c;
+  c.add(0, 1, {1.5, 1, 1}, {-3.0, 0, 0});
+  const auto a = run<X>(p, c, {-4, 0, 0}, {7, 3, 3}, 0.1, Gauss(1.0, 4.0, 2));
+  const auto b = run<X>(p, c, {-4, 0, 0}, {7, 3, 3}, 0.1, Gauss(1.0, 4.0, 8));
+  double worst = 0, peak = 0;
+  for (index_t i = 0; i < a.n; ++i) {
+    worst = std::max(worst, std::abs(a("sc_xx", i) - b("sc_xx", i)));
+    peak = std::max(peak, std::abs(b("sc_xx", i)));
+  }
+  std::printf("  line points 2 vs 8 (L = w/2): max relative difference %.2e\n", worst / peak);
+  EXPECT_LT(worst / peak, 1e-4);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(SimpleShear, GradientWrapsAcrossAPeriodicAxis) {
+  // v_y = A sin(2π x / L) on a lattice periodic in x: with the wrap, the edge RVEs get the same
+  // central difference as the interior ones (the field is periodic, so every RVE is alike up to
+  // the phase), i.e. |∂_x v_y| matches the analytic central difference everywhere.
+  auto p = cubic_lattice(0, 12, 1.0, 0.45, 1.0);
+  const double A = 0.2, L = 12, k = 2 * std::numbers::pi / L;
+  for (index_t q = 0; q < p.size(); ++q) p.v[1][q] = A * std::sin(k * p.x[0][q]);
+  const auto t = run<X>(p, Contacts<3>{}, {0, 0, 0}, {12, 12, 12}, 2.0, Box{}, {}, 0b001);
+  for (index_t i = 0; i < t.n; ++i) {
+    // RVE mean of v_y over the two layers x_c ± ½: A sin(k x_c) cos(k/2); central difference
+    // over ±h = 2: that times sin(2k)/2.
+    const double xc = 2.0 * (i + 0.5);
+    const double expect = A * std::cos(k / 2) * std::cos(k * xc) * std::sin(2 * k) / 2;
+    EXPECT_NEAR(t("gradv_xy", i), expect, 1e-12) << i;
   }
 }
 
