@@ -7,6 +7,9 @@
 //   front.csv      t, front, height of the connected deposit
 //   summary.json   every input, the derived lattice parameters, L_f, H_f, run-out, cost
 //   particles.pvd + particles_NNNN.vtp, fluid.pvd + fluid_NNNN.vti (physical units)
+//   snapshots/series.csv + particles_NNNN.csv + contacts_NNNN.csv with --snapshot-every, the
+//                  input of the coarse-graining tool: lbdem-cg --series
+//                  out/collapse/snapshots/series.csv
 //
 // Defaults: a small column (L_i = 3 cm, A = 1.33) in a 2D 15 cm tank at 7 cells per mean diameter,
 // in the paper's most viscous fluid (η_f = 0.5 g/(cm s)), 0.5 s of flow: about a minute on two
@@ -18,9 +21,11 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "lbdem/cg/snapshot.hpp"
 #include "lbdem/dem.hpp"
 #include "lbdem/io/cli.hpp"
 #include "lbdem/io/csv.hpp"
@@ -54,8 +59,39 @@ struct Run {
   double t_end = 0.5;
   double csv_every = 0.005;
   double vtk_every = 0.05;
+  double snapshot_every = 0;  // particle + contact CSV snapshots for lbdem-cg (0: none)
   std::string out = "out/collapse";
 };
+
+/// Particles and contacts in the cg snapshot format (docs/guide-cg.md): forces on i, branch
+/// vectors from the contact point to the centres, j = −1 for a wall.
+template <class Sol>
+void write_cg_snapshot(Sol& s, const std::string& dir, int index, io::CsvWriter& series) {
+  constexpr int D = Sol::D;
+  const auto& p = s.dem().particles;
+  lbdem::cg::Snapshot<D> snap;
+  snap.t = s.time();
+  for (int a = 0; a < D; ++a) snap.x[a] = p.x[std::size_t(a)], snap.v[a] = p.v[std::size_t(a)];
+  snap.r = p.radius, snap.m = p.mass;
+  dem::ContactView<double, D> cv;
+  s.dem().export_contacts(cv);
+  snap.has_branches = true;
+  for (index_t k = 0; k < cv.size(); ++k) {
+    const auto u = std::size_t(k);
+    snap.ci.push_back(cv.i[u]), snap.cj.push_back(cv.j[u]);
+    for (int a = 0; a < D; ++a) {
+      snap.cp[a].push_back(cv.point[u][a]);
+      snap.f[a].push_back(cv.f_normal[u][a] + cv.f_tangential[u][a]);
+      snap.bi[a].push_back(-cv.branch_i[u][a]);
+      snap.bj[a].push_back(-cv.branch_j[u][a]);
+    }
+  }
+  char pn[64], cn[64];
+  std::snprintf(pn, sizeof pn, "particles_%04d.csv", index);
+  std::snprintf(cn, sizeof cn, "contacts_%04d.csv", index);
+  lbdem::cg::write_snapshot(snap, dir + "/" + pn, dir + "/" + cn);
+  series.row({snap.t, std::string(pn), std::string(cn)});
+}
 
 template <class Sol>
 void write_particles(Sol& s, const std::string& path, std::vector<double>& ids) {
@@ -182,6 +218,16 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r) {
   const long csv_every = std::max(1L, static_cast<long>(std::lround(r.csv_every / s.dt())));
   const long vtk_every =
       r.vtk_every > 0 ? std::max(1L, static_cast<long>(std::lround(r.vtk_every / s.dt()))) : 0;
+  const long snap_every =
+      r.snapshot_every > 0 ? std::max(1L, static_cast<long>(std::lround(r.snapshot_every / s.dt())))
+                           : 0;
+  std::optional<io::CsvWriter> series;
+  int snap_index = 0;
+  if (snap_every > 0) {
+    std::filesystem::create_directories(r.out + "/snapshots");
+    series.emplace(r.out + "/snapshots/series.csv",
+                   std::vector<std::string>{"t", "particles", "contacts"});
+  }
   io::ProgressOptions popt;
   popt.cells = double(cells[0] * cells[1] * cells[2]);
   popt.particles = double(n);
@@ -192,6 +238,8 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r) {
       front_csv.row({s.time(), front, height});
     }
     if (vtk_every > 0 && k % vtk_every == 0) write_frame();
+    if (snap_every > 0 && k % snap_every == 0)
+      write_cg_snapshot(s, r.out + "/snapshots", snap_index++, *series);
     if (k == steps) break;
     s.step();
     progress.update(k + 1, s.time());
@@ -289,6 +337,8 @@ int main(int argc, char** argv) {
     cli.option("--t-end", r.t_end, "flow time to simulate after the gate opens (s)");
     cli.option("--csv-every", r.csv_every, "front.csv interval (s)");
     cli.option("--vtk-every", r.vtk_every, "VTK output interval (s); 0: none");
+    cli.option("--snapshot-every", r.snapshot_every,
+               "particle/contact CSV snapshots for lbdem-cg (s); 0: none");
     cli.option("--out", r.out, "output folder");
     if (!cli.parse(argc, argv)) return 0;
     lbdem::require(r.dim == 2 || r.dim == 3, "--dim = ", r.dim, " must be 2 or 3");
@@ -296,8 +346,8 @@ int main(int argc, char** argv) {
                    " must be >= 2");
     lbdem::require(r.viscosity > 0 && r.fluid_density > 0,
                    "--viscosity and --fluid-density must be > 0");
-    lbdem::require(r.t_end > 0 && r.csv_every > 0 && r.vtk_every >= 0,
-                   "--t-end and --csv-every must be > 0, --vtk-every >= 0");
+    lbdem::require(r.t_end > 0 && r.csv_every > 0 && r.vtk_every >= 0 && r.snapshot_every >= 0,
+                   "--t-end and --csv-every must be > 0, --vtk-every and --snapshot-every >= 0");
     lbdem::require(seed >= 0, "--seed = ", seed, " must be >= 0");
     c.seed = unsigned(seed);
     c.validate();

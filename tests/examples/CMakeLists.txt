@@ -4,7 +4,7 @@ if(NOT LBDEM_BUILD_EXAMPLES)
 endif()
 set(_out ${CMAKE_CURRENT_BINARY_DIR}/collapse_smoke)
 add_test(NAME examples.collapse.short_run
-  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:collapse> -DOUT=${_out}
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:collapse> -DOUT=${_out} -DCG=$<TARGET_FILE:lbdem-cg>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/collapse_smoke.cmake)
 add_test(NAME examples.collapse.unknown_flag COMMAND collapse --no-such-flag 1)
 add_test(NAME examples.collapse.bad_value COMMAND collapse --cells-per-diameter 1)

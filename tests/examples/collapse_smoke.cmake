@@ -1,11 +1,12 @@
-# Runs 0.02 s of the default collapse and checks that every output exists and that the summary
+# Runs 0.02 s of the default collapse and checks that every output (snapshots too) exists, that the summary
 # reports a front at or beyond the gate (grains cannot move backwards through the back wall).
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${EXE} --t-end 0.02 --vtk-every 0.01 --out ${OUT} RESULT_VARIABLE rc)
+execute_process(COMMAND ${EXE} --t-end 0.02 --vtk-every 0.01 --snapshot-every 0.01 --out ${OUT} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "collapse exited with ${rc}")
 endif()
-foreach(f summary.json front.csv particles.pvd fluid.pvd particles_0000.vtp fluid_0000.vti)
+foreach(f summary.json front.csv particles.pvd fluid.pvd particles_0000.vtp fluid_0000.vti
+          snapshots/series.csv snapshots/particles_0001.csv snapshots/contacts_0001.csv)
   if(NOT EXISTS ${OUT}/${f})
     message(FATAL_ERROR "collapse did not write ${f}")
   endif()
@@ -19,4 +20,12 @@ endif()
 file(STRINGS ${OUT}/front.csv header LIMIT_COUNT 1)
 if(NOT header STREQUAL "t,front,height")
   message(FATAL_ERROR "front.csv header is '${header}'")
+endif()
+# The snapshots are the coarse-graining tool's input: it must read them and write the fields.
+if(CG)
+  execute_process(COMMAND ${CG} --series ${OUT}/snapshots/series.csv --dim 2 --coords xy
+                          --cell 0.009 --eta-f 0.05 --out ${OUT}/cg RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/cg/mean.csv)
+    message(FATAL_ERROR "lbdem-cg failed on the collapse snapshots (${rc})")
+  endif()
 endif()
