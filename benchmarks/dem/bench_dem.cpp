@@ -5,9 +5,10 @@
 // (Y = 5e6 Pa, ν = 0.45, characteristic velocity 1 m/s):
 //   k_n = 16/15 √R* Y* (15 m* V² / (16 √R* Y*))^{1/5},  Y* = Y / (2 (1 − ν²)),  R* = d/4, m* = m/2.
 // Counters: particle-steps/s, contacts/s (contacts per step × steps / s), neighbour-search share.
-// Args: nx, ny, nz, threads. The 500 warm-up steps of the LIGGGHTS input run before timing.
+// Args: nx, ny, nz, threads. As in the LIGGGHTS input: 500 warm-up steps, then 2000 timed.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -71,26 +72,31 @@ void BM_SettlingBed(benchmark::State& state) {
 #endif
   auto s = make_bed(nx, ny, nz);
   const double dt = 2e-6;
-  s->run(dt, 500);  // warm-up as in the LIGGGHTS input
-  const int steps = 100;
-  const double nb0 = s->neighbor_seconds();
-  double contacts = 0, elapsed = 0;
+  s->run(dt, 500);  // warm-up, as the LIGGGHTS input's nwarm = 500
+  // timed: 2000 steps (the input's nsteps), in blocks of 100 with the contact count sampled
+  // between blocks (outside the timing)
+  const int blocks = 20, steps = 100;
+  double contacts = 0, elapsed = 0, nb = 0;
   for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    s->run(dt, steps);
-    elapsed += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    state.PauseTiming();
-    contacts += double(s->contact_count()) * steps;
-    state.ResumeTiming();
+    const double nb0 = s->neighbor_seconds();
+    for (int b = 0; b < blocks; ++b) {
+      const auto t0 = std::chrono::steady_clock::now();
+      s->run(dt, steps);
+      elapsed += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      state.PauseTiming();
+      contacts += double(s->contact_count()) * steps;
+      state.ResumeTiming();
+    }
+    nb += s->neighbor_seconds() - nb0;
   }
-  const double n = double(s->particles.size()), iters = double(state.iterations());
+  const double n = double(s->particles.size());
+  const double total_steps = double(blocks) * steps * double(state.iterations());
   state.counters["particles"] = n;
   state.counters["threads"] = threads;
-  state.counters["particle_steps_per_s"] =
-      benchmark::Counter(n * steps * iters, benchmark::Counter::kIsRate);
-  state.counters["contacts_per_s"] = benchmark::Counter(contacts, benchmark::Counter::kIsRate);
-  state.counters["contacts_per_particle"] = contacts / (steps * iters) / n;
-  state.counters["neighbor_share"] = (s->neighbor_seconds() - nb0) / elapsed;
+  state.counters["particle_steps_per_s"] = n * total_steps / elapsed;
+  state.counters["contacts_per_s"] = contacts / elapsed;
+  state.counters["contacts_per_particle"] = contacts / total_steps / n;
+  state.counters["neighbor_share"] = nb / elapsed;
   state.counters["list_builds"] = double(s->neighbors().builds());
 }
 }  // namespace
@@ -104,6 +110,6 @@ BENCHMARK(BM_SettlingBed)
     ->ArgNames({"nx", "ny", "nz", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
-    ->MinTime(2.0);
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

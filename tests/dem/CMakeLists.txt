@@ -1,2 +1,20 @@
 # DEM tests. Fast suite: dem_tests (CI). Long validations: dem_validation (ctest -L validation).
 lbdem_add_test(dem_tests SOURCES test_material.cpp test_system.cpp test_impact.cpp test_dynamics.cpp test_statics.cpp)
+lbdem_add_test(dem_validation SOURCES test_validation.cpp LABELS validation)
+
+# Drivers: --help works, a bad flag is a clear error, and a tiny run completes.
+if(LBDEM_BUILD_EXAMPLES)
+  add_test(NAME dem.impact.help COMMAND impact --help)
+  add_test(NAME dem.impact.bad_flag COMMAND impact --tset 3)
+  set_tests_properties(dem.impact.bad_flag PROPERTIES PASS_REGULAR_EXPRESSION "error: .*--tset")
+  add_test(NAME dem.impact.test3 COMMAND impact --test 3 --points 3 --out ${CMAKE_CURRENT_BINARY_DIR}/impact_out)
+  set_tests_properties(dem.impact.test3 PROPERTIES PASS_REGULAR_EXPRESSION "max_relative_error_e")
+  add_test(NAME dem.dry_collapse.help COMMAND dry_collapse --help)
+  add_test(NAME dem.dry_collapse.bad_value COMMAND dry_collapse --dim 4)
+  set_tests_properties(dem.dry_collapse.bad_value PROPERTIES PASS_REGULAR_EXPRESSION "--dim = 4 must be 2 or 3")
+  add_test(NAME dem.dry_collapse.tiny COMMAND dry_collapse --dim 2 --length 0.015 --aspect 1
+           --tank-length 0.08 --t-end 0.05 --vtk-every 0.025 --out ${CMAKE_CURRENT_BINARY_DIR}/collapse_out)
+  set_tests_properties(dem.dry_collapse.tiny PROPERTIES PASS_REGULAR_EXPRESSION "run-out")
+  set_tests_properties(dem.impact.help dem.impact.bad_flag dem.impact.test3 dem.dry_collapse.help
+                       dem.dry_collapse.bad_value dem.dry_collapse.tiny PROPERTIES LABELS unit)
+endif()

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -123,7 +124,7 @@ class System {
     if (removed == 0) return 0;
     particles.compact(keep);
     list_ = NeighborList<T, D>{};
-    ht_.clear(), hr_.clear(), pair_force_.clear();
+    ht_.clear(), hr_.clear(), pair_force_.clear(), touching_.clear();
     ready_ = false;
     return removed;
   }
@@ -180,11 +181,12 @@ class System {
     }
     const std::size_t nw = walls_.size();
     wall_force_.assign(std::size_t(n) * nw, vec::Zero());
+    wall_touching_.assign(std::size_t(n) * nw, 0);
     if constexpr (Law::tangential_history) wall_ht_.assign(std::size_t(n) * nw, vec::Zero());
     if constexpr (Law::rolling_history) wall_hr_.assign(std::size_t(n) * nw, vec::Zero());
     rebuild();
     if (step_ == 0) check_start_overlaps();
-    compute_forces(T(0));
+    compute_forces(T(0), T(0));
     ready_ = true;
     checked_dt_ = T(-1);
   }
@@ -193,12 +195,11 @@ class System {
   void step(T dt) {
     if (!ready_) initialize();
     if (dt != checked_dt_) check_time_step(dt);
-    kick(T(0.5) * dt);
-    drift(dt);
+    // fused passes: (half kick + drift + displacement check), then (forces + half kick)
+    const bool moved_far = kick_drift(T(0.5) * dt, dt);
     for (auto& w : walls_) w.point += dt * w.velocity;
-    if (needs_rebuild()) rebuild();
-    compute_forces(dt);
-    kick(T(0.5) * dt);
+    if (moved_far) rebuild();
+    compute_forces(dt, T(0.5) * dt);
     ++step_;
     time_ += dt;
     if (settings.check_interval > 0 && step_ % settings.check_interval == 0) check_state();
@@ -433,39 +434,29 @@ class System {
     }
   }
 
-  void kick(T h) {
+  /// v += h F/m, ω += h M/I, x += Δt v; returns whether a particle has moved more than skin/2
+  /// since the last list build (one pass over the particles).
+  bool kick_drift(T h, T dt) {
     const index_t n = particles.size();
     auto& p = particles;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-    for (index_t i = 0; i < n; ++i) {
-      const auto s = std::size_t(i);
-      const T hm = h * p.inv_mass[s], hi = h * p.inv_inertia[s];
-      for (int d = 0; d < D; ++d) p.v[std::size_t(d)][s] += hm * p.f[std::size_t(d)][s];
-      for (int d = 0; d < rot_dim<D>; ++d) p.w[std::size_t(d)][s] += hi * p.t[std::size_t(d)][s];
-    }
-  }
-  void drift(T dt) {
-    const index_t n = particles.size();
-    auto& p = particles;
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-    for (index_t i = 0; i < n; ++i) {
-      const auto s = std::size_t(i);
-      for (int d = 0; d < D; ++d) p.x[std::size_t(d)][s] += dt * p.v[std::size_t(d)][s];
-    }
-  }
-  [[nodiscard]] bool needs_rebuild() const {
-    const index_t n = particles.size();
     const T lim = T(0.25) * skin_ * skin_;
     int over = 0;
 #pragma omp parallel for schedule(static) reduction(max : over) if (n >= parallel_threshold)
     for (index_t i = 0; i < n; ++i) {
+      const auto s = std::size_t(i);
+      const T hm = h * p.inv_mass[s], hi = h * p.inv_inertia[s];
       T r2 = 0;
       for (int d = 0; d < D; ++d) {
-        const T dx =
-            particles.x[std::size_t(d)][std::size_t(i)] - x_ref_[std::size_t(d)][std::size_t(i)];
+        const auto sd = std::size_t(d);
+        const T v = p.v[sd][s] + hm * p.f[sd][s];
+        p.v[sd][s] = v;
+        const T x = p.x[sd][s] + dt * v;
+        p.x[sd][s] = x;
+        const T dx = x - x_ref_[sd][s];
         r2 += dx * dx;
       }
-      if (r2 > lim) over = 1;
+      for (int d = 0; d < rot_dim<D>; ++d) p.w[std::size_t(d)][s] += hi * p.t[std::size_t(d)][s];
+      over = std::max(over, int(r2 > lim));
     }
     return over != 0;
   }
@@ -482,19 +473,23 @@ class System {
     list_.build(
         particles, domain_, skin_,
         [&](index_t count) {
+          next_touching_.assign(std::size_t(count), 0);
           next_pf_.assign(std::size_t(count), vec::Zero());
           if constexpr (Law::tangential_history) next_ht_.assign(std::size_t(count), vec::Zero());
           if constexpr (Law::rolling_history) next_hr_.assign(std::size_t(count), vec::Zero());
         },
         [&](index_t a, index_t b) {
+          next_touching_[std::size_t(b)] = touching_[std::size_t(a)];
+          next_pf_[std::size_t(b)] = pair_force_[std::size_t(a)];
           if constexpr (Law::tangential_history) next_ht_[std::size_t(b)] = ht_[std::size_t(a)];
           if constexpr (Law::rolling_history) next_hr_[std::size_t(b)] = hr_[std::size_t(a)];
         });
     pair_force_.swap(next_pf_);
+    touching_.swap(next_touching_);
     ht_.swap(next_ht_);
     hr_.swap(next_hr_);
     const auto np = std::size_t(list_.pair_count());
-    torque_i_.resize(np), torque_j_.resize(np);
+    torque_i_.assign(np, ang::Zero()), torque_j_.assign(np, ang::Zero());
     if constexpr (!Law::tangential_history) ht_.resize(np);  // unused scratch
     if constexpr (!Law::rolling_history) hr_.resize(np);
     (void)n;
@@ -502,7 +497,8 @@ class System {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
   }
 
-  void compute_forces(T dt) {
+  /// Forces and torques; then v += kick F/m, ω += kick M/I in the same pass.
+  void compute_forces(T dt, T kick) {
     const index_t n = particles.size();
     const auto& p = particles;
     // 1. pair forces, one slot per pair
@@ -523,12 +519,16 @@ class System {
         const T r2 = dx.squaredNorm();
         const T rj = p.radius[sj], rs = ri + rj;
         if (r2 >= rs * rs) {
-          pair_force_[sk].setZero();
-          torque_i_[sk].setZero(), torque_j_[sk].setZero();
-          if constexpr (Law::tangential_history) ht_[sk].setZero();
-          if constexpr (Law::rolling_history) hr_[sk].setZero();
+          if (touching_[sk]) {  // the contact just ended: forget its force and history
+            touching_[sk] = 0;
+            pair_force_[sk].setZero();
+            torque_i_[sk].setZero(), torque_j_[sk].setZero();
+            if constexpr (Law::tangential_history) ht_[sk].setZero();
+            if constexpr (Law::rolling_history) hr_[sk].setZero();
+          }
           continue;
         }
+        touching_[sk] = 1;
         const T dist = std::sqrt(r2);
         ContactKinematics<T, D> c;
         c.n = dx / dist;
@@ -561,17 +561,26 @@ class System {
       for (int d = 0; d < D; ++d) F[d] += q.f_ext[std::size_t(d)][si];
       for (int d = 0; d < rot_dim<D>; ++d) Tq[d] = q.t_ext[std::size_t(d)][si];
       for (index_t k = list_.start[si]; k < list_.start[si + 1]; ++k) {
+        if (!touching_[std::size_t(k)]) continue;
         F += pair_force_[std::size_t(k)];
         Tq += torque_i_[std::size_t(k)];
       }
       for (index_t t = list_.tstart[si]; t < list_.tstart[si + 1]; ++t) {
         const auto k = std::size_t(list_.tpair[std::size_t(t)]);
+        if (!touching_[k]) continue;
         F -= pair_force_[k];
         Tq += torque_j_[k];
       }
       for (std::size_t w = 0; w < nw; ++w) wall_contact(i, w, dt, F, Tq);
-      for (int d = 0; d < D; ++d) q.f[std::size_t(d)][si] = F[d];
-      for (int d = 0; d < rot_dim<D>; ++d) q.t[std::size_t(d)][si] = Tq[d];
+      const T hm = kick * q.inv_mass[si], hi = kick * q.inv_inertia[si];
+      for (int d = 0; d < D; ++d) {
+        q.f[std::size_t(d)][si] = F[d];
+        q.v[std::size_t(d)][si] += hm * F[d];
+      }
+      for (int d = 0; d < rot_dim<D>; ++d) {
+        q.t[std::size_t(d)][si] = Tq[d];
+        q.w[std::size_t(d)][si] += hi * Tq[d];
+      }
     }
   }
 
@@ -579,18 +588,23 @@ class System {
     const auto si = std::size_t(i);
     const std::size_t slot = si * walls_.size() + w;
     const auto& wl = walls_[w];
-    const vec x = particles.position(i);
+    vec x;
+    for (int d = 0; d < D; ++d) x[d] = particles.x[std::size_t(d)][si];
     const T dist = (x - wl.point).dot(wl.normal);
     const T ri = particles.radius[si];
     const T delta = ri - dist;
     bool touching = wl.active && delta > 0 && dist > -ri;
     if (touching && wl.bounded()) touching = (x - dist * wl.normal - wl.point).dot(wl.edge) >= 0;
     if (!touching) {
-      wall_force_[slot].setZero();
-      if constexpr (Law::tangential_history) wall_ht_[slot].setZero();
-      if constexpr (Law::rolling_history) wall_hr_[slot].setZero();
+      if (wall_touching_[slot]) {
+        wall_touching_[slot] = 0;
+        wall_force_[slot].setZero();
+        if constexpr (Law::tangential_history) wall_ht_[slot].setZero();
+        if constexpr (Law::rolling_history) wall_hr_[slot].setZero();
+      }
       return;
     }
+    wall_touching_[slot] = 1;
     ContactKinematics<T, D> c;
     c.n = wl.normal;
     c.delta = delta;
@@ -617,7 +631,9 @@ class System {
   std::array<std::vector<T>, D> x_ref_;
   std::vector<vec> pair_force_, next_pf_, ht_, hr_, next_ht_, next_hr_;
   std::vector<ang> torque_i_, torque_j_;
+  std::vector<std::uint8_t> touching_, next_touching_;  ///< pair in contact at the last step
   std::vector<vec> wall_force_, wall_ht_, wall_hr_;
+  std::vector<std::uint8_t> wall_touching_;
   T skin_ = 0;
   double neighbor_seconds_ = 0;
   T checked_dt_ = -1;

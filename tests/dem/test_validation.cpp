@@ -1,0 +1,100 @@
+// Long validations (ctest -L validation). Fast CI-sized variants live in the other test files.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "lbdem/dem.hpp"
+
+namespace dem = lbdem::dem;
+using V2 = lbdem::Vec<double, 2>;
+using lbdem::index_t;
+
+namespace {
+using elastic = dem::ContactLaw<dem::Hooke, dem::NoDamping, dem::NoTangential, dem::NoRolling>;
+double gas_energy_error(double steps_per_tc, double collisions) {
+  const int n = 32, side = 6;
+  const double L = std::sqrt(n * std::numbers::pi * 0.25 / 0.4);
+  dem::Domain<double, 2> d;
+  d.lo = V2::Zero(), d.hi = V2::Constant(L), d.periodic = {true, true};
+  dem::System<dem::Model<double, 2, elastic>> s(d);
+  dem::Material<double> m;
+  m.stiffness = 1e4, m.density = 1 / (std::numbers::pi * 0.25), m.restitution = 1;
+  const int id = s.add_material(m);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double a = L / side;
+  for (int k = 0; k < n; ++k)
+    s.add_particle(V2((k % side + 0.5) * a, (k / side + 0.5) * a), V2(u(rng), u(rng)), 0.5, id);
+  s.initialize();
+  const double dt = s.step_limits().contact_time / steps_per_tc;
+  const double e0 = s.kinetic_energy();
+  double err = 0, contact_steps = 0;
+  while (contact_steps / steps_per_tc * 2 / n < collisions) {
+    s.step(dt);
+    const auto c = s.contact_count();
+    contact_steps += double(c);
+    if (c == 0) err = std::max(err, std::abs(s.kinetic_energy() - e0) / e0);
+  }
+  return err;
+}
+
+// Least-squares slope of log y on log x.
+double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = double(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+}  // namespace
+
+// Elastic frictionless gas, 1e3 collisions per particle: the energy error at contact-free
+// instants falls as Δt² (docs/validation-dem.md has the table and the reason it cannot reach 1e-6
+// at t_c/50 with velocity Verlet).
+TEST(DemValidation, ElasticGasEnergyConvergesSecondOrder) {
+  const double e50 = gas_energy_error(50, 1000), e100 = gas_energy_error(100, 1000),
+               e200 = gas_energy_error(200, 1000);
+  std::printf(
+      "energy error over 1e3 collisions/particle: t_c/50 %.3e, t_c/100 %.3e, t_c/200 %.3e\n", e50,
+      e100, e200);
+  EXPECT_LT(e50, 5e-3);
+  EXPECT_GT(std::log2(e50 / e200) / 2, 1.6);  // observed order over a factor 4 in Δt
+}
+
+// Dry 2D column collapse (polydisperse disks, μ = 0.5, SDS μ_r = 0.1, L_i = 20 d) at aspect
+// ratios 0.5-4: run-out r = (L_f − L_i)/L_i grows as a power of A whose exponent lies in the
+// published band for quasi-2D collapses, 2/3 (a > 3) to 1 (a < 3): Lube et al. 2005, Lajeunesse
+// et al. 2005, Balmforth & Kerswell 2005 (0.9 ± 0.1) — tests/data/column_collapse_scaling.csv;
+// the prefactor r/A lies within the published 1.2-2.2.
+TEST(DemValidation, ColumnCollapseRunOutScaling2D) {
+  std::vector<double> as{0.5, 1, 2, 4}, rs;
+  for (const double a : as) {
+    dem::ColumnCollapse<double> c;
+    c.column_length = 0.06, c.aspect_ratio = a, c.tank_length = 0.9;
+    c.friction = 0.5, c.rolling_friction = 0.1;
+    using law =
+        dem::ContactLaw<dem::Hooke, dem::RestitutionDamping, dem::LinearHistory, dem::SDSRolling>;
+    dem::System<dem::Model<double, 2, law>> s(dem::collapse_domain<double, 2>(c));
+    s.settings.warn_small_step = false;
+    const auto w = dem::build_column(s, c);
+    dem::open_gate(s, w, c);
+    const double dt = s.step_limits().contact_time / c.steps_per_contact;
+    dem::run_until_deposited(s, c, dt, 10.0, 1.0, [](double) {});
+    const double front = dem::front_and_height(s, c.diameter).first;
+    rs.push_back((front - c.column_length) / c.column_length);
+    std::printf("A = %.2f: run-out %.3f (r/A = %.3f)\n", a, rs.back(), rs.back() / a);
+  }
+  const double slope = loglog_slope(as, rs);
+  std::printf("run-out exponent %.3f\n", slope);
+  EXPECT_GT(slope, 2.0 / 3.0 - 0.05);
+  EXPECT_LT(slope, 1.0 + 0.1);
+  for (std::size_t i = 0; i < as.size(); ++i) {
+    EXPECT_GT(rs[i] / as[i], 1.0) << as[i];
+    EXPECT_LT(rs[i] / as[i], 2.4) << as[i];
+  }
+}
