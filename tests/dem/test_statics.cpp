@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -110,7 +111,11 @@ TEST(DemStatics, SettledPileFloorForceEqualsWeight) {
   EXPECT_LT(steps, 200000);
   EXPECT_LT(s.kinetic_energy(), 1e-20 * mgd);
   EXPECT_NEAR(s.wall_force(0)[1], -weight, 1e-6 * weight);
-  EXPECT_NEAR(mean_floor_force(s, dt, 2000), -weight, 1e-6 * weight);
+  const double mean_f = mean_floor_force(s, dt, 2000);
+  std::printf("settled pile: KE/(sum m g d) = %.2e, floor force/weight - 1 = %.2e (instant), %.2e "
+              "(mean of 2000 steps)\n",
+              s.kinetic_energy() / mgd, -s.wall_force(0)[1] / weight - 1, -mean_f / weight - 1);
+  EXPECT_NEAR(mean_f, -weight, 1e-6 * weight);
   // contact view: wall records carry the same force; pair records are consistent geometry
   dem::ContactView<double, 2> view;
   s.export_contacts(view);
@@ -155,6 +160,7 @@ TEST(DemStatics, PackingDenseVersusLoose) {
     return dem::solid_fraction(s, V2(0, 0.03), V2(0.15, top - 0.03));
   };
   const double dense = packing(0.0), loose = packing(1.0);
+  std::printf("solid fraction: dense (mu = 0) %.4f, loose (mu = 1) %.4f\n", dense, loose);
   EXPECT_GT(dense, 0.80) << dense;
   EXPECT_LT(dense, 0.88) << dense;
   EXPECT_LT(loose, dense - 0.02) << loose << " vs " << dense;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -66,16 +67,16 @@ TEST(DemValidation, ElasticGasEnergyConvergesSecondOrder) {
   EXPECT_GT(std::log2(e50 / e200) / 2, 1.6);  // observed order over a factor 4 in Δt
 }
 
-// Dry 2D column collapse (polydisperse disks, μ = 0.5, SDS μ_r = 0.1, L_i = 20 d) at aspect
+// Dry 2D column collapse (polydisperse disks, μ = 0.5, SDS μ_r = 0.1, L_i = 10 d) at aspect
 // ratios 0.5-4: run-out r = (L_f − L_i)/L_i grows as a power of A whose exponent lies in the
 // published band for quasi-2D collapses, 2/3 (a > 3) to 1 (a < 3): Lube et al. 2005, Lajeunesse
 // et al. 2005, Balmforth & Kerswell 2005 (0.9 ± 0.1) — tests/data/column_collapse_scaling.csv;
 // the prefactor r/A lies within the published 1.2-2.2.
 TEST(DemValidation, ColumnCollapseRunOutScaling2D) {
-  std::vector<double> as{0.5, 1, 2, 4}, rs;
+  std::vector<double> as{0.5, 1, 2, 3, 4}, rs;
   for (const double a : as) {
     dem::ColumnCollapse<double> c;
-    c.column_length = 0.06, c.aspect_ratio = a, c.tank_length = 0.9;
+    c.column_length = 0.03, c.aspect_ratio = a, c.tank_length = 0.45;
     c.friction = 0.5, c.rolling_friction = 0.1;
     using law =
         dem::ContactLaw<dem::Hooke, dem::RestitutionDamping, dem::LinearHistory, dem::SDSRolling>;

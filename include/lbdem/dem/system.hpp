@@ -501,23 +501,35 @@ class System {
   void compute_forces(T dt, T kick) {
     const index_t n = particles.size();
     const auto& p = particles;
+    // Raw pointers and the minimum-image period per axis (0 on bounded axes: no branch).
+    std::array<const T*, D> X;
+    std::array<T, D> period, inv_period;
+    for (int d = 0; d < D; ++d) {
+      const auto sd = std::size_t(d);
+      X[sd] = p.x[sd].data();
+      period[sd] = domain_.periodic[sd] ? domain_.length(d) : T(0);
+      inv_period[sd] = domain_.periodic[sd] ? T(1) / domain_.length(d) : T(0);
+    }
+    const T* R = p.radius.data();
+    const index_t* start = list_.start.data();
+    const index_t* partner = list_.partner.data();
     // 1. pair forces, one slot per pair
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (index_t i = 0; i < n; ++i) {
       const auto si = std::size_t(i);
       vec xi, vi;
-      for (int d = 0; d < D; ++d) xi[d] = p.x[std::size_t(d)][si], vi[d] = p.v[std::size_t(d)][si];
-      const ang wi = p.omega(i);
-      const T ri = p.radius[si], mi = p.mass[si];
-      const int mati = p.material[si];
-      for (index_t k = list_.start[si]; k < list_.start[si + 1]; ++k) {
+      for (int d = 0; d < D; ++d) xi[d] = X[std::size_t(d)][si], vi[d] = p.v[std::size_t(d)][si];
+      const T ri = R[si];
+      for (index_t k = start[si]; k < start[si + 1]; ++k) {
         const auto sk = std::size_t(k);
-        const index_t j = list_.partner[sk];
-        const auto sj = std::size_t(j);
+        const auto sj = std::size_t(partner[sk]);
         vec dx;
-        for (int d = 0; d < D; ++d) dx[d] = domain_.image(xi[d] - p.x[std::size_t(d)][sj], d);
+        for (int d = 0; d < D; ++d) {
+          const T u = xi[d] - X[std::size_t(d)][sj];
+          dx[d] = u - period[std::size_t(d)] * std::nearbyint(u * inv_period[std::size_t(d)]);
+        }
         const T r2 = dx.squaredNorm();
-        const T rj = p.radius[sj], rs = ri + rj;
+        const T rj = R[sj], rs = ri + rj;
         if (r2 >= rs * rs) {
           if (touching_[sk]) {  // the contact just ended: forget its force and history
             touching_[sk] = 0;
@@ -529,6 +541,10 @@ class System {
           continue;
         }
         touching_[sk] = 1;
+        const index_t j = partner[sk];
+        const ang wi = p.omega(i);
+        const T mi = p.mass[si];
+        const int mati = p.material[si];
         const T dist = std::sqrt(r2);
         ContactKinematics<T, D> c;
         c.n = dx / dist;
@@ -553,6 +569,9 @@ class System {
     // 2. gather per particle: pairs, walls, gravity, external load
     const std::size_t nw = walls_.size();
     auto& q = particles;
+    const std::uint8_t* touching = touching_.data();
+    const index_t* tstart = list_.tstart.data();
+    const index_t* tpair = list_.tpair.data();
 #pragma omp parallel for schedule(static) if (n >= parallel_threshold)
     for (index_t i = 0; i < n; ++i) {
       const auto si = std::size_t(i);
@@ -560,14 +579,14 @@ class System {
       ang Tq;
       for (int d = 0; d < D; ++d) F[d] += q.f_ext[std::size_t(d)][si];
       for (int d = 0; d < rot_dim<D>; ++d) Tq[d] = q.t_ext[std::size_t(d)][si];
-      for (index_t k = list_.start[si]; k < list_.start[si + 1]; ++k) {
-        if (!touching_[std::size_t(k)]) continue;
+      for (index_t k = start[si]; k < start[si + 1]; ++k) {
+        if (!touching[k]) continue;
         F += pair_force_[std::size_t(k)];
         Tq += torque_i_[std::size_t(k)];
       }
-      for (index_t t = list_.tstart[si]; t < list_.tstart[si + 1]; ++t) {
-        const auto k = std::size_t(list_.tpair[std::size_t(t)]);
-        if (!touching_[k]) continue;
+      for (index_t t = tstart[si]; t < tstart[si + 1]; ++t) {
+        const auto k = std::size_t(tpair[t]);
+        if (!touching[k]) continue;
         F -= pair_force_[k];
         Tq += torque_j_[k];
       }
