@@ -50,8 +50,8 @@ double gas_energy_error(double steps_per_tc, double collisions) {
 // Velocity Verlet on the piecewise-linear Hooke force: each collision leaves an energy error of
 // order (ω Δt)² of the pair's energy with a random sign (the contact begins at a random phase
 // of a step), so the total error random-walks and converges as Δt². Measured over 1e3
-// collisions per particle: 6.3e-3 (t_c/25), 1.7e-3 (t_c/50), 4.5e-4 (t_c/100); 1e-6 would need
-// about t_c/2000 (docs/validation-dem.md). CI checks 100 collisions per particle.
+// collisions per particle (dem_validation): 2.6e-3 (t_c/50), 3.5e-4 (t_c/100), 1.7e-4
+// (t_c/200); 1e-6 would need about t_c/2000 (docs/validation-dem.md). CI: 100 collisions.
 TEST(DemStatics, ElasticGasEnergyErrorIsSecondOrder) {
   const double e50 = gas_energy_error(50, 100);
   const double e100 = gas_energy_error(100, 100);
@@ -112,9 +112,10 @@ TEST(DemStatics, SettledPileFloorForceEqualsWeight) {
   EXPECT_LT(s.kinetic_energy(), 1e-20 * mgd);
   EXPECT_NEAR(s.wall_force(0)[1], -weight, 1e-6 * weight);
   const double mean_f = mean_floor_force(s, dt, 2000);
-  std::printf("settled pile: KE/(sum m g d) = %.2e, floor force/weight - 1 = %.2e (instant), %.2e "
-              "(mean of 2000 steps)\n",
-              s.kinetic_energy() / mgd, -s.wall_force(0)[1] / weight - 1, -mean_f / weight - 1);
+  std::printf(
+      "settled pile: KE/(sum m g d) = %.2e, floor force/weight - 1 = %.2e (instant), %.2e "
+      "(mean of 2000 steps)\n",
+      s.kinetic_energy() / mgd, -s.wall_force(0)[1] / weight - 1, -mean_f / weight - 1);
   EXPECT_NEAR(mean_f, -weight, 1e-6 * weight);
   // contact view: wall records carry the same force; pair records are consistent geometry
   dem::ContactView<double, 2> view;
