@@ -60,6 +60,7 @@ int simulate(const dem::ColumnCollapse<double>& c, const Run& r) {
   std::vector<double> ids(static_cast<std::size_t>(n));
   for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = double(i);
   int frame = 0;
+  double flow_t0 = 0;  // the .pvd times, like front.csv, count from the gate opening
   auto write_vtk = [&] {
     if (r.vtk_every <= 0) return;
     char name[64];
@@ -77,9 +78,10 @@ int simulate(const dem::ColumnCollapse<double>& c, const Run& r) {
       pd.scalar("omega", p.w[0].data());
     pd.scalar("id", ids.data());
     pd.write(r.out + "/" + name, {});
-    pvd.add(s.time(), r.out + "/" + name);
+    pvd.add(s.time() - flow_t0, r.out + "/" + name);
   };
   const double t0 = s.time();
+  flow_t0 = t0;
   double next_vtk = 0;
   const auto clock1 = std::chrono::steady_clock::now();
   const double max_time = r.t_end > 0 ? r.t_end : r.max_time;
