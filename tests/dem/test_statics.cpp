@@ -60,7 +60,7 @@ TEST(DemStatics, ElasticGasEnergyErrorIsSecondOrder) {
 }
 
 namespace {
-// A 2D pile of 150 polydisperse disks on a floor, periodic in x, settled.
+// A 2D pile of polydisperse disks (77 for the 0.1 x 0.15 m fill) on a floor, periodic in x.
 template <class Sys>
 void build_pile(Sys& s, double mu, double width, double height) {
   auto m = dem::Material<double>{};
