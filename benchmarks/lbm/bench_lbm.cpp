@@ -1,8 +1,9 @@
 // LBM kernel throughput: lattice x collision x streaming x real type on a periodic box well
 // outside the caches (D2Q9 2896^2, D3Q19/D3Q27 160^3 cells), 1 and 2 OpenMP threads.
-// The binary first measures a STREAM-style triad a[i] = b[i] + s c[i] (3 x 512 MB, best of 10)
-// for each thread count, then reports for every kernel
-//   MLUPS, bytes/s = MLUPS x bytes per cell update, and roofline = bytes/s / triad bandwidth
+// The binary measures a STREAM-style triad a[i] = b[i] + s c[i] at start-up (3 x 512 MB, best of
+// 10, for the context) and again right before every kernel (3 x 256 MB, best of 5, same thread
+// count), then reports for every kernel
+//   MLUPS, bytes/s = MLUPS x bytes per cell update, and roofline = bytes/s / that triad
 // with bytes per cell update = 2 Q sizeof(real) (read and write every population once, no
 // write-allocate; DESIGN.md section 4): D2Q9 144 B, D3Q19 304 B, D3Q27 432 B in double.
 // Only same-run ratios mean anything on a shared machine whose bandwidth drifts 2x.
@@ -45,9 +46,8 @@ std::string loadavg() {
   return a + " " + b + " " + c;
 }
 
-double measure_triad(int threads) {
+double measure_triad(int threads, index_t n = index_t(64) << 20, int reps = 10) {
   set_threads(threads);
-  const index_t n = index_t(64) << 20;  // 64 Mi doubles = 512 MB per array
   auto alloc = [&] { return std::unique_ptr<double[]>(new double[static_cast<std::size_t>(n)]); };
   auto a = alloc(), b = alloc(), c = alloc();
   double* pa = a.get();
@@ -60,7 +60,7 @@ double measure_triad(int threads) {
     pc[i] = 2;
   }
   double best = 1e30;
-  for (int rep = 0; rep < 10; ++rep) {
+  for (int rep = 0; rep < reps; ++rep) {
     const auto t0 = std::chrono::steady_clock::now();
     const double s = 0.5 + rep;
 #pragma omp parallel for schedule(static)
@@ -84,6 +84,10 @@ void bm_sweep(benchmark::State& state, C collision, index_t n) {
   f.set_monitor(m);
   f.initialize(1.0, {0.01, 0.005, 0.002});
   f.run(2);  // warm up both parities
+  // The roofline of this case: a triad (3 x 256 MB, best of 5) right before it, so that both see
+  // the same machine state; the start-up triad only goes into the context.
+  const double triad = measure_triad(threads, index_t(32) << 20, 5);
+  set_threads(threads);
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) f.step();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -92,7 +96,8 @@ void bm_sweep(benchmark::State& state, C collision, index_t n) {
   const double mlups = cells / secs / 1e6;
   state.counters["MLUPS"] = mlups;
   state.counters["GBps"] = mlups * bytes_per_cell / 1e3;
-  state.counters["roofline"] = mlups * 1e6 * bytes_per_cell / g_triad[threads];
+  state.counters["roofline"] = mlups * 1e6 * bytes_per_cell / triad;
+  state.counters["triad_GBps"] = triad / 1e9;
   state.counters["threads"] = threads;
   set_threads(2);
 }
