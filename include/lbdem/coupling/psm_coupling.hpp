@@ -163,29 +163,22 @@ class PsmCoupling {
     const T tau = T(1) / ctx.omega;
     CellCover<T, D> covers[max_covers];
     index_t ids[max_covers];
-    int n = 0;
-    if constexpr (Scheme::single_cover) {
-      index_t best = k0;
-      for (index_t k = map_.next_entry(k0); k >= 0; k = map_.next_entry(k))
-        if (map_.entry(k).eps > map_.entry(best).eps) best = k;
-      covers[0] = {Scheme::weighting::weight(map_.entry(best).eps, tau),
-                   us_[static_cast<std::size_t>(best)]};
-      ids[0] = best;
-      n = 1;
-    } else {
-      T total = 0;
-      for (index_t k = k0; k >= 0 && n < max_covers; k = map_.next_entry(k), ++n) {
-        const T b = Scheme::weighting::weight(std::min(map_.entry(k).eps, T(1)), tau);
-        covers[n] = {b, us_[static_cast<std::size_t>(k)]};
-        ids[n] = k;
-        total += b;
-      }
-      if (total > T(1))
-        for (int m = 0; m < n; ++m) covers[m].weight /= total;
-    }
+    const int n = gather(k0, tau, covers, ids);
     vec f[max_covers];
     psm_cell<L, typename Scheme::solid>(ctx.f_pre, ctx.f_post, ctx.rho, ctx.u, tau, covers, n, f);
     for (int m = 0; m < n; ++m) force_[static_cast<std::size_t>(ids[m])] = f[m];
+  }
+
+  /// Σ_n B_n the update uses in fluid cell `cell` (flat padded index) at relaxation time tau.
+  [[nodiscard]] T weight_sum(index_t cell, T tau) const {
+    const index_t k0 = lookup_[static_cast<std::size_t>(cell)];
+    if (k0 < 0) return T(0);
+    CellCover<T, D> covers[max_covers];
+    index_t ids[max_covers];
+    const int n = gather(k0, tau, covers, ids);
+    T s = 0;
+    for (int m = 0; m < n; ++m) s += covers[m].weight;
+    return s;
   }
 
   /// Sums the per-entry forces of the last fluid step into each particle's force and torque.
@@ -217,6 +210,32 @@ class PsmCoupling {
   }
 
  private:
+  /// The covering entries of one cell from k0 on, with their weights (Σ B limited to 1).
+  int gather(index_t k0, T tau, CellCover<T, D> (&covers)[max_covers],
+             index_t (&ids)[max_covers]) const {
+    if constexpr (Scheme::single_cover) {
+      index_t best = k0;
+      for (index_t k = map_.next_entry(k0); k >= 0; k = map_.next_entry(k))
+        if (map_.entry(k).eps > map_.entry(best).eps) best = k;
+      covers[0] = {Scheme::weighting::weight(std::min(map_.entry(best).eps, T(1)), tau),
+                   us_[static_cast<std::size_t>(best)]};
+      ids[0] = best;
+      return 1;
+    } else {
+      int n = 0;
+      T total = 0;
+      for (index_t k = k0; k >= 0 && n < max_covers; k = map_.next_entry(k), ++n) {
+        const T b = Scheme::weighting::weight(std::min(map_.entry(k).eps, T(1)), tau);
+        covers[n] = {b, us_[static_cast<std::size_t>(k)]};
+        ids[n] = k;
+        total += b;
+      }
+      if (total > T(1))
+        for (int m = 0; m < n; ++m) covers[m].weight /= total;
+      return n;
+    }
+  }
+
   static CellGrid<D> cell_grid(const lbm::Grid<D>& g, std::array<bool, D> periodic) {
     CellGrid<D> cg;
     for (int a = 0; a < D; ++a) cg.extent[static_cast<std::size_t>(a)] = g.size(a);

@@ -1,0 +1,110 @@
+#pragma once
+// Stokes drag on a fixed sphere in a periodic simple cubic array (Zick & Homsy 1982, J. Fluid
+// Mech. 115:13), the PSM's standard validation. Lattice units throughout.
+//
+// One sphere of radius a (cells) sits in a periodic cube of L cells; a uniform body force g
+// drives the fluid; at steady state the dimensionless drag is
+//     K = F / (6 π μ a U),   F = g L³,   U = (1/L³) Σ_cells u_x  (superficial velocity),
+// μ = ρ̄ ν. F = g L³ is Zick & Homsy's force per sphere, −∇p L³: a body force g acting on the
+// fluid gives the same velocity field as a mean pressure gradient ∇p = −ρ g, and the sphere then
+// feels −∇p over the whole cell (its drag plus the "buoyancy" of the gradient on its volume).
+// The force the PSM reports (on the fluid part only, Σ (1 − B) g) is returned too, as a check.
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <vector>
+
+#include "lbdem/core/error.hpp"
+#include "lbdem/coupling/psm_coupling.hpp"
+#include "lbdem/dem/vector_ops.hpp"
+#include "lbdem/lbm/domain.hpp"
+#include "lbdem/lbm/fluid.hpp"
+#include "lbdem/lbm/forcing.hpp"
+
+namespace lbdem::coupling {
+
+struct ArrayDragCase {
+  index_t cells = 24;              ///< L, the period in cells
+  double radius = 4.5;             ///< a in cells
+  double tau = 1.0;                ///< relaxation time
+  double body_force = 1e-6;        ///< g along x (lattice units)
+  long max_steps = 200000;         ///< give up after
+  long check_every = 100;          ///< steps between steady-state checks
+  double steady_tolerance = 1e-7;  ///< stop when |ΔU|/U over check_every steps falls below
+  std::function<void(long, double)> progress;  ///< called with (steps, U) at every check
+};
+
+struct ArrayDragResult {
+  double K = 0;               ///< F / (6 π μ a U)
+  double U = 0;               ///< superficial velocity
+  double force_psm = 0;       ///< x force the PSM reports on the sphere
+  double force_fluid = 0;     ///< Σ_cells (1 − Σ B) g: what the fluid receives from the drive
+  double phi = 0;             ///< nominal solid fraction 4/3 π a³ / L³
+  double covered_volume = 0;  ///< Σ ε (cells)
+  long steps = 0;
+  bool converged = false;
+};
+
+template <lattice::Lattice L, Real T, class Collision, class Scheme>
+ArrayDragResult periodic_array_drag(const ArrayDragCase& c) {
+  static_assert(L::D == 3, "periodic_array_drag: the simple cubic array is a 3D case");
+  require(c.cells >= 4, "periodic_array_drag: cells = ", c.cells, " must be >= 4");
+  require(c.radius > 0 && 2 * c.radius < double(c.cells),
+          "periodic_array_drag: radius = ", c.radius,
+          " cells must lie in (0, cells/2 = ", double(c.cells) / 2, ") (close packing at a = L/2)");
+  using Fluid = lbm::Fluid<L, T, Collision, lbm::AA, lbm::GuoForce<T, 3>, PsmHook<L, T, Scheme>>;
+  lbm::Domain<3> d;
+  d.size = {c.cells, c.cells, c.cells};
+  Fluid fluid(d, Collision(c.tau));
+  fluid.forcing().value = {T(c.body_force), T(0), T(0)};
+  PsmCoupling<L, T, Scheme> psm(fluid.grid(), {true, true, true});
+  const T mid = T(c.cells - 1) / 2;  // between cells: symmetric coverage
+  const std::vector<Vec<T, 3>> x{Vec<T, 3>::Constant(mid)};
+  const std::vector<T> r{T(c.radius)};
+  const std::vector<Vec<T, 3>> v{Vec<T, 3>::Zero()};
+  const std::vector<dem::Ang<T, 3>> w{dem::Ang<T, 3>::Zero()};
+  psm.map(x, r, v, w);  // the sphere is fixed: one map for the run
+  fluid.hook() = psm.hook();
+
+  ArrayDragResult out;
+  const double n_cells = double(c.cells) * double(c.cells) * double(c.cells);
+  out.phi = 4.0 / 3.0 * std::numbers::pi * c.radius * c.radius * c.radius / n_cells;
+  out.covered_volume = double(psm.coverage().covered_volume(0));
+  auto superficial = [&] {
+    long double s = 0, m = 0;
+    for (const auto& run : fluid.runs())
+      for (index_t cell = run.begin; cell < run.end; ++cell) {
+        const auto mac = fluid.macro(cell);
+        s += mac.u[0];
+        m += mac.rho;
+      }
+    return std::pair{double(s / n_cells), double(m / n_cells)};
+  };
+  double U_prev = 0;
+  for (long s = 0; s < c.max_steps; s += c.check_every) {
+    for (long k = 0; k < c.check_every; ++k) fluid.step();
+    out.steps += c.check_every;
+    const double U = superficial().first;
+    require(std::isfinite(U), "periodic_array_drag: the flow diverged at step ", out.steps);
+    if (c.progress) c.progress(out.steps, U);
+    if (U_prev != 0 && std::abs(U - U_prev) < c.steady_tolerance * std::abs(U)) {
+      out.converged = true;
+      break;
+    }
+    U_prev = U;
+  }
+  psm.reduce();
+  const auto [U, rho] = superficial();
+  out.U = U;
+  const double mu = rho * (c.tau - 0.5) / 3.0;
+  out.K = c.body_force * n_cells / (6 * std::numbers::pi * mu * c.radius * U);
+  out.force_psm = double(psm.force(0)[0]);
+  double fluid_part = 0;
+  for (const auto& run : fluid.runs())
+    for (index_t cell = run.begin; cell < run.end; ++cell)
+      fluid_part += 1.0 - double(psm.weight_sum(cell, T(c.tau)));
+  out.force_fluid = fluid_part * c.body_force;
+  return out;
+}
+
+}  // namespace lbdem::coupling
