@@ -187,4 +187,99 @@ TEST(Solver, GuardsAndInputErrors) {
       "fluid density rho = -1 kg/m^3 must be finite and > 0");
 }
 
+// A bed of spheres resting on the floor of a closed tank of still water (buoyancy mode: the fluid
+// carries no gravity, the particles feel (m − ρ_f V) g). Placed at their equilibrium overlap,
+// contact force and buoyant weight balance exactly, and at rest the fluid must add nothing: the
+// particles stay at rest to round-off (the scale of motion would be sqrt(g d) ~ 0.09 m/s).
+struct Tank {
+  solver::Solver<Psm3> s;
+  Tank(index_t nx, index_t nz, double dx, double tau, double nu)
+      : s(dem_box(nx, nz, dx), fluid_box(nx, nz), {dx, (tau - 0.5) / 3 * dx * dx / nu, 1000},
+          lbm::BGK<D3Q19, double>(tau)) {}
+  static dem::Domain<double, 3> dem_box(index_t nx, index_t nz, double dx) {
+    dem::Domain<double, 3> d;
+    d.lo = Vec<double, 3>::Zero();
+    d.hi = Vec<double, 3>(double(nx) * dx, double(nx) * dx, double(nz) * dx);
+    d.periodic = {true, true, false};
+    return d;
+  }
+  static lbm::Domain<3> fluid_box(index_t nx, index_t nz) {
+    lbm::Domain<3> d;
+    d.size = {nx, nx, nz};
+    d.set(lbm::Face::z_lo, lbm::FaceCondition::no_slip());
+    d.set(lbm::Face::z_hi, lbm::FaceCondition::no_slip());
+    return d;
+  }
+};
+
+double bed_max_speed(long steps) {
+  const double dx = 1e-4, r = 4e-4;
+  Tank t(24, 16, dx, 0.8, 1e-6);
+  auto& s = t.s;
+  auto mat = glass();
+  mat.stiffness = 20;
+  // The tangential contact spring must be damped: its period (~2 ms here, and far shorter in
+  // real scenes) is comparable to or shorter than the LBM step over which the drag is held fixed,
+  // and a drag lagging by ~half a period feeds the oscillation (undamped, a 1e-22 m/s seed grew
+  // e-fold every ~55 steps to 3e-6 m/s at step 2000). See docs/guide-coupling.md.
+  mat.tangential_damping_ratio = 1;
+  const int m = s.dem().add_material(mat);
+  dem::Wall<double, 3> floor;
+  floor.point = Vec<double, 3>::Zero();
+  floor.normal = Vec<double, 3>::UnitZ();
+  floor.material = m;
+  s.dem().add_wall(floor);
+  s.gravity = Vec<double, 3>(0, 0, -9.81);
+  const double mass = 2500 * 4.0 / 3 * M_PI * r * r * r;
+  const double delta = (mass - 1000 * 4.0 / 3 * M_PI * r * r * r) * 9.81 / mat.stiffness;
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j)
+      s.dem().add_particle(Vec<double, 3>((6 + 12 * i) * dx, (6 + 12 * j) * dx, r - delta),
+                           Vec<double, 3>::Zero(), r, m);
+  s.run(steps);
+  double vmax = 0;
+  for (index_t i = 0; i < 4; ++i) vmax = std::max(vmax, s.dem().particles.velocity(i).norm());
+  return vmax;
+}
+
+TEST(Solver, BedAtRestStaysAtRest) {
+  const double v = bed_max_speed(2000);
+  EXPECT_LT(v, 1e-12) << "max particle speed " << v << " m/s after 2000 steps";
+}
+
+// Gravity in both phases: the fluid builds its hydrostatic pressure gradient and the PSM force on
+// a sphere resting on the floor carries the buoyancy ρ_f V g (no buoyancy term in the DEM).
+TEST(Solver, HydrostaticBuoyancyInBothMode) {
+  const double dx = 1e-4, r = 4e-4;
+  // nu = 1e-4 m^2/s gives dt = 1e-5 s and a lattice gravity of 1e-5: the hydrostatic density
+  // varies by 3 g H = 6e-4 over the tank (water's nu would make it 0.1 per step: no LBM).
+  Tank t(24, 20, dx, 0.8, 1e-4);
+  auto& s = t.s;
+  auto mat = glass();
+  mat.stiffness = 20;
+  const int m = s.dem().add_material(mat);
+  dem::Wall<double, 3> floor;
+  floor.point = Vec<double, 3>::Zero();
+  floor.normal = Vec<double, 3>::UnitZ();
+  floor.material = m;
+  s.dem().add_wall(floor);
+  s.gravity = Vec<double, 3>(0, 0, -9.81);
+  s.settings.gravity_mode = solver::GravityMode::both;
+  const double V = 4.0 / 3 * M_PI * r * r * r;
+  // Resting on the floor at the overlap that balances the buoyant weight (m − ρ_f V) g.
+  const double delta = (2500 - 1000) * V * 9.81 / mat.stiffness;
+  s.dem().add_particle(Vec<double, 3>(12 * dx, 12 * dx, r - delta), Vec<double, 3>::Zero(), r, m);
+  s.run(1500);
+  const double ratio = s.dem().particles.f_ext[2][0] / (1000 * V * 9.81);
+  // In static equilibrium each covered cell balances -grad p + (1 - B) rho g + f_solid = 0, so the
+  // particle carries rho g sum_cells B, not rho g V: the weighting decides the buoyancy.
+  double sum_b = 0;
+  for (const auto& run : s.fluid().runs())
+    for (index_t c = run.begin; c < run.end; ++c) sum_b += s.coupling().weight_sum(c, 0.8);
+  const double expected = sum_b * dx * dx * dx / V;
+  if (std::getenv("LBDEM_PRINT"))
+    std::printf("buoyancy ratio %.5f, sum B / V %.5f\n", ratio, expected);
+  EXPECT_NEAR(ratio, expected, 0.01);
+}
+
 }  // namespace

@@ -82,28 +82,93 @@ ArrayDragResult periodic_array_drag(const ArrayDragCase& c) {
   };
   double U_prev = 0;
   for (long s = 0; s < c.max_steps; s += c.check_every) {
-    for (long k = 0; k < c.check_every; ++k) fluid.step();
+    // Average over the last two steps: solid operators of the bounce-back kind (MechSys, fully
+    // covered cells) leave a period-2 oscillation inside the particle.
+    double U = 0;
+    for (long k = 0; k < c.check_every; ++k) {
+      fluid.step();
+      if (k >= c.check_every - 2) U += 0.5 * superficial().first;
+    }
     out.steps += c.check_every;
-    const double U = superficial().first;
     require(std::isfinite(U), "periodic_array_drag: the flow diverged at step ", out.steps);
     if (c.progress) c.progress(out.steps, U);
-    if (U_prev != 0 && std::abs(U - U_prev) < c.steady_tolerance * std::abs(U)) {
+    const bool steady = U_prev != 0 && std::abs(U - U_prev) < c.steady_tolerance * std::abs(U);
+    U_prev = U;
+    if (steady) {
       out.converged = true;
       break;
     }
-    U_prev = U;
   }
   psm.reduce();
-  const auto [U, rho] = superficial();
-  out.U = U;
+  const double rho = superficial().second;
+  out.U = U_prev;
   const double mu = rho * (c.tau - 0.5) / 3.0;
-  out.K = c.body_force * n_cells / (6 * std::numbers::pi * mu * c.radius * U);
+  out.K = c.body_force * n_cells / (6 * std::numbers::pi * mu * c.radius * out.U);
   out.force_psm = double(psm.force(0)[0]);
   double fluid_part = 0;
   for (const auto& run : fluid.runs())
     for (index_t cell = run.begin; cell < run.end; ++cell)
       fluid_part += 1.0 - double(psm.weight_sum(cell, T(c.tau)));
   out.force_fluid = fluid_part * c.body_force;
+  return out;
+}
+
+/// A sphere of radius a (cells) rotating at Ω (rad per step) about z at the centre of a periodic
+/// cube of L cells, fluid at rest far away: the steady torque about z against the unbounded
+/// Stokes value −8 π μ a³ Ω. The periodic images change it by O((a/L)³) (the rotlet's velocity
+/// decays as r⁻², so images at distance ~L shear the sphere by ~a³Ω/L³).
+struct RotatingSphereResult {
+  double torque = 0;  ///< z torque from the PSM
+  double stokes = 0;  ///< −8 π μ a³ Ω
+  double ratio = 0;   ///< torque / stokes
+  long steps = 0;
+  bool converged = false;
+};
+
+template <lattice::Lattice L, Real T, class Collision, class Scheme>
+RotatingSphereResult rotating_sphere_torque(index_t cells, double radius, double tau, double omega,
+                                            long max_steps = 100000,
+                                            double steady_tolerance = 1e-7) {
+  static_assert(L::D == 3, "rotating_sphere_torque: a 3D case");
+  require(radius > 0 && 2 * radius < double(cells), "rotating_sphere_torque: radius = ", radius,
+          " cells must lie in (0, cells/2)");
+  using Fluid = lbm::Fluid<L, T, Collision, lbm::AA, lbm::NoForce, PsmHook<L, T, Scheme>>;
+  lbm::Domain<3> d;
+  d.size = {cells, cells, cells};
+  Fluid fluid(d, Collision(tau));
+  PsmCoupling<L, T, Scheme> psm(fluid.grid(), {true, true, true});
+  const T mid = T(cells - 1) / 2;
+  const std::vector<Vec<T, 3>> x{Vec<T, 3>::Constant(mid)};
+  const std::vector<T> r{T(radius)};
+  const std::vector<Vec<T, 3>> v{Vec<T, 3>::Zero()};
+  const std::vector<dem::Ang<T, 3>> w{dem::Ang<T, 3>(T(0), T(0), T(omega))};
+  psm.map(x, r, v, w);
+  fluid.hook() = psm.hook();
+  RotatingSphereResult out;
+  const double mu = (tau - 0.5) / 3;  // rho = 1: the box's mean density stays 1 (mass conserved)
+  out.stokes = -8 * std::numbers::pi * mu * radius * radius * radius * omega;
+  double prev = 0;
+  const long every = 100;
+  for (long s = 0; s < max_steps; s += every) {
+    double tz = 0;  // mean of the last two steps (see periodic_array_drag)
+    for (long k = 0; k < every; ++k) {
+      fluid.step();
+      if (k >= every - 2) {
+        psm.reduce();
+        tz += 0.5 * double(psm.torque(0)[2]);
+      }
+    }
+    out.steps += every;
+    require(std::isfinite(tz), "rotating_sphere_torque: the flow diverged at step ", out.steps);
+    if (prev != 0 && std::abs(tz - prev) < steady_tolerance * std::abs(tz)) {
+      out.converged = true;
+      prev = tz;
+      break;
+    }
+    prev = tz;
+  }
+  out.torque = prev;
+  out.ratio = out.torque / out.stokes;
   return out;
 }
 

@@ -53,6 +53,7 @@ struct Settings {
   double dem_step_fraction = 1.0 / 20;  ///< Δt_DEM = fraction × t_c (Hooke)
   double min_cells_per_diameter = 6;    ///< warn below (DESIGN.md §6)
   double min_density_ratio = 1.0;       ///< refuse ρ_s/ρ_f below (see docs/guide-coupling.md)
+  double max_hydrostatic_density_variation = 0.02;  ///< warn above 3 |g| H (lattice units)
 };
 
 namespace detail {
@@ -266,7 +267,7 @@ class Solver {
       if (r < ratio) ratio = r, light = i;
     }
     const double cpd = 2 * rmin / units_.dx;
-    if (cpd < settings.min_cells_per_diameter)
+    if (cpd < settings.min_cells_per_diameter * (1 - 1e-9))
       warn(message("the smallest particle spans ", cpd, " cells per diameter, fewer than ",
                    settings.min_cells_per_diameter,
                    ": drag and torque lose accuracy (see docs/validation-coupling.md)"));

@@ -85,3 +85,30 @@ TEST(ArrayDrag, ZickHomsyCi) {
 }
 
 }  // namespace
+
+namespace {
+template <class Scheme>
+double torque_ratio(index_t cells, double radius) {
+  const auto r = coupling::rotating_sphere_torque<D3Q19, double, BGK, Scheme>(cells, radius, 1.0,
+                                                                              1e-4, 20000, 1e-5);
+  EXPECT_TRUE(r.converged);
+  if (std::getenv("LBDEM_PRINT"))
+    std::printf("torque L %ld a %.2f ratio %.4f steps %ld\n", long(cells), radius, r.ratio,
+                r.steps);
+  return r.ratio;
+}
+
+// CI size: a = 3.5 (7 cells per diameter) in a period of 20 cells (a/L = 0.175, phi = 0.022),
+// BGK, tau = 1; torque against 8 pi mu a^3 Omega. Measured: the paper's configuration 1.003 and
+// Noble-Torczynski with B = eps 0.999 (0.980 and 1.002 at a = 4, L = 24); the periodic images
+// change the torque by O((a/L)^3) ~ 0.5 %. A lost factor (2 for the MechSys operator's double
+// strength, the sign, a wrong branch vector) is far outside the 3 % band.
+TEST(RotatingSphere, TorqueCi) {
+  using NTLin =
+      coupling::Psm<coupling::PlaneCut, coupling::WeightLinear, coupling::SolidNobleTorczynski>;
+  const double paper = torque_ratio<coupling::PaperPsm>(20, 3.5);
+  EXPECT_NEAR(paper, 0.98, 0.03);
+  const double lin = torque_ratio<NTLin>(20, 3.5);
+  EXPECT_NEAR(lin, 1.0, 0.03);
+}
+}  // namespace
