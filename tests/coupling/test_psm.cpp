@@ -136,3 +136,27 @@ TEST(Weighting, LimitsAndTauDependence) {
 }
 
 }  // namespace
+
+namespace {
+// The all-direction form the cell update uses equals the per-direction definition.
+template <class Solid, class L>
+void check_omega_all() {
+  const double tau = 0.7;
+  auto c = random_cell<L>(tau, 11);
+  double us[L::D];
+  for (int a = 0; a < L::D; ++a) us[a] = 0.01 * (a + 1);
+  double eq_u[L::Q], eq_s[L::Q], all[L::Q];
+  detail::feq_all<L>(c.rho, c.u.data(), eq_u);
+  detail::feq_all<L>(c.rho, us, eq_s);
+  Solid::template omega_all<L, double>(c.f.data(), eq_u, eq_s, tau, all);
+  for (int i = 0; i < L::Q; ++i) {
+    const double one = Solid::template omega<L, double>(i, c.f.data(), c.rho, c.u.data(), us, tau);
+    EXPECT_NEAR(all[i], one, 1e-16) << Solid::name << " i = " << i;
+  }
+}
+TEST(Psm, OmegaAllMatchesPerDirection) {
+  check_omega_all<SolidNobleTorczynski, D3Q19>();
+  check_omega_all<SolidSuperposition, D3Q19>();
+  check_omega_all<SolidMechSys, D2Q9>();
+}
+}  // namespace

@@ -73,6 +73,14 @@ struct SolidNobleTorczynski {
     const int o = L::opposite[i];
     return (f[o] - detail::feq<L>(o, rho, u)) - (f[i] - detail::feq<L>(i, rho, us));
   }
+  /// All Q directions from precomputed equilibria f^eq(ρ, u) and f^eq(ρ, u_s).
+  template <lattice::Lattice L, Real T>
+  static void omega_all(const T* f, const T* eq_u, const T* eq_s, T /*tau*/, T* out) {
+    for (int i = 0; i < L::Q; ++i) {
+      const int o = L::opposite[i];
+      out[i] = (f[o] - eq_u[o]) - (f[i] - eq_s[i]);
+    }
+  }
 };
 
 /// Superposition (Holdych et al. 2004, Int. J. Numer. Methods Fluids 38; Strack & Cook 2007):
@@ -85,6 +93,11 @@ struct SolidSuperposition {
     const T fe = detail::feq<L>(i, rho, u);
     return detail::feq<L>(i, rho, us) - f[i] + (T(1) - T(1) / tau) * (f[i] - fe);
   }
+  template <lattice::Lattice L, Real T>
+  static void omega_all(const T* f, const T* eq_u, const T* eq_s, T tau, T* out) {
+    const T keep = T(1) - T(1) / tau;
+    for (int i = 0; i < L::Q; ++i) out[i] = eq_s[i] - f[i] + keep * (f[i] - eq_u[i]);
+  }
 };
 
 /// The paper's code (MechSys, Galindo-Torres 2013): both halves taken about the solid's
@@ -96,13 +109,37 @@ struct SolidMechSys {
     const int o = L::opposite[i];
     return (f[o] - detail::feq<L>(o, rho, us)) - (f[i] - detail::feq<L>(i, rho, us));
   }
+  template <lattice::Lattice L, Real T>
+  static void omega_all(const T* f, const T* /*eq_u*/, const T* eq_s, T /*tau*/, T* out) {
+    for (int i = 0; i < L::Q; ++i) {
+      const int o = L::opposite[i];
+      out[i] = (f[o] - eq_s[o]) - (f[i] - eq_s[i]);
+    }
+  }
 };
 
 template <class S, class L>
-concept SolidOperator = lattice::Lattice<L> && requires(const double* f, double rho, int i) {
+concept SolidOperator = lattice::Lattice<L> &&
+    requires(const double* f, double* o, double rho, int i) {
   { S::template omega<L, double>(i, f, rho, f, f, rho) } -> std::same_as<double>;
+  S::template omega_all<L, double>(f, f, f, rho, o);
   { S::name } -> std::convertible_to<const char*>;
 };
+
+namespace detail {
+/// f^eq_i(ρ, v) for all i, with |v|² computed once.
+template <lattice::Lattice L, Real T>
+void feq_all(T rho, const T* v, T* out) {
+  T usq = 0;
+  for (int a = 0; a < L::D; ++a) usq += v[a] * v[a];
+  const T base = T(1) - T(1.5) * usq;
+  for (int i = 0; i < L::Q; ++i) {
+    T cu = 0;
+    for (int a = 0; a < L::D; ++a) cu += T(L::c[i][a]) * v[a];
+    out[i] = T(L::w[i]) * rho * (base + T(3) * cu + T(4.5) * cu * cu);
+  }
+}
+}  // namespace detail
 
 /// One covering particle as the cell update sees it.
 template <Real T, int D>
@@ -123,13 +160,19 @@ void psm_cell(const T* f_pre, T* f_post, T rho, const T* u, T tau, const CellCov
   T fluid_part[L::Q];
   for (int i = 0; i < L::Q; ++i) fluid_part[i] = (T(1) - b_total) * (f_post[i] - f_pre[i]);
   for (int i = 0; i < L::Q; ++i) f_post[i] = f_pre[i] + fluid_part[i];
+  // Equilibria once per cell (fluid velocity) and once per cover (solid velocity), not per
+  // direction and operator call.
+  T eq_u[L::Q], eq_s[L::Q], om[L::Q];
+  detail::feq_all<L>(rho, u, eq_u);
   for (int k = 0; k < n; ++k) {
     const T b = covers[k].weight;
+    detail::feq_all<L>(rho, covers[k].u_s.data(), eq_s);
+    Solid::template omega_all<L, T>(f_pre, eq_u, eq_s, tau, om);
     Vec<T, L::D> momentum = Vec<T, L::D>::Zero();
     for (int i = 0; i < L::Q; ++i) {
-      const T om = b * Solid::template omega<L, T>(i, f_pre, rho, u, covers[k].u_s.data(), tau);
-      f_post[i] += om;
-      for (int a = 0; a < L::D; ++a) momentum[a] += om * T(L::c[i][a]);
+      const T w = b * om[i];
+      f_post[i] += w;
+      for (int a = 0; a < L::D; ++a) momentum[a] += w * T(L::c[i][a]);
     }
     force_out[k] = -momentum;
   }

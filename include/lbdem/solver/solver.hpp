@@ -266,6 +266,16 @@ class Solver {
       const double r = double(P.mass[s]) / (double(P.volume(i)) * units_.rho);
       if (r < ratio) ratio = r, light = i;
     }
+    if constexpr (coupled) {
+      if constexpr (std::is_same_v<typename M::coupling::solid, coupling::SolidMechSys>)
+        warn(
+            "the SolidMechSys operator (PaperPsm) bounces whole populations about u_s, so a fully "
+            "covered cell's velocity flips to 2 u_s - u each step; with the explicit coupling a "
+            "free particle's velocity difference to its interior fluid grows by 1 + 2 rho_f V / m "
+            "per step (measured: a settling sphere diverges within 20-70 steps for rho_s/rho_f "
+            "up to 3.1). Use SolidNobleTorczynski for moving particles; see "
+            "docs/guide-coupling.md");
+    }
     const double cpd = 2 * rmin / units_.dx;
     if (cpd < settings.min_cells_per_diameter * (1 - 1e-9))
       warn(message("the smallest particle spans ", cpd, " cells per diameter, fewer than ",

@@ -1,0 +1,1 @@
+lbdem_add_benchmark(bench_coupling bench_coupling.cpp)

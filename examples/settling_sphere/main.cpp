@@ -1,0 +1,211 @@
+// settling_sphere: a sphere released from rest in a closed box of liquid, after ten Cate,
+// Nieuwstad, Derksen & Van den Akker 2002 (Phys. Fluids 14:4012; tests/data/tencate_cases.csv):
+// d = 15 mm, rho_s = 1120 kg/m^3, box 100 x 100 x 160 mm, released with its bottom 120 mm above
+// the floor. Coupled LBM-DEM through solver::Solver (PSM, buoyancy mode). Writes
+// <out>/settling_sphere.csv (t, centre height, gap to the floor, settling velocity, Re) and
+// <out>/summary.json (inputs, maximum settling velocity, steps, wall time, MLUPS).
+//
+//   settling_sphere --case E1 --cells-per-diameter 8
+//   settling_sphere --case E2 --scheme nt --weighting linear --collision trt --dem-substeps 10
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <string>
+
+#include "lbdem/io/cli.hpp"
+#include "lbdem/io/csv.hpp"
+#include "lbdem/io/json.hpp"
+#include "lbdem/lbm.hpp"
+#include "lbdem/solver.hpp"
+
+namespace {
+using namespace lbdem;
+using lattice::D3Q19;
+
+struct Options {
+  std::string case_name = "E1";
+  double rho_f = 0, mu_f = 0;  // 0: from the case
+  double rho_s = 1120, diameter = 0.015, release_bottom = 0.12;
+  double box_x = 0.1, box_y = 0.1, box_z = 0.16, gravity = 9.81;
+  double cells_per_diameter = 8, u_lattice = 0.04, tau = 0;
+  double end_time = 0, stiffness = 1e3, restitution = 0.5;
+  long dem_substeps = 0, output_every = 10;
+  std::string scheme = "paper", weighting = "tau", collision = "bgk", real = "double";
+  std::string out = "settling_sphere_out";
+};
+
+struct CaseData {
+  double rho_f, mu_f, u_inf;
+};
+CaseData ten_cate(const std::string& c) {  // Table 1 of ten Cate et al. 2002
+  if (c == "E1") return {970, 0.373, 0.038};
+  if (c == "E2") return {965, 0.212, 0.060};
+  if (c == "E3") return {962, 0.113, 0.091};
+  return {960, 0.058, 0.128};  // E4
+}
+
+template <class T, class Collision, class Scheme>
+int run(const Options& o, io::Json summary) {
+  using M = solver::Model<T, D3Q19, Collision, lbm::AA, dem::paper_law, Scheme>;
+  const CaseData cd = ten_cate(o.case_name);
+  const double rho_f = o.rho_f > 0 ? o.rho_f : cd.rho_f;
+  const double mu_f = o.mu_f > 0 ? o.mu_f : cd.mu_f;
+  const double nu = mu_f / rho_f;
+  const double dx = o.diameter / o.cells_per_diameter;
+  const index_t nx = std::lround(o.box_x / dx), ny = std::lround(o.box_y / dx),
+                nz = std::lround(o.box_z / dx);
+  // Time step from the target lattice speed of the unbounded terminal velocity, or from tau.
+  double dt = o.u_lattice * dx / cd.u_inf;
+  if (o.tau > 0) dt = (o.tau - 0.5) / 3 * dx * dx / nu;
+  const double tau = 0.5 + 3 * nu * dt / (dx * dx);
+  require(tau > 0.5, "tau = ", tau, " must be > 0.5");
+
+  dem::Domain<T, 3> box;
+  box.lo = Vec<T, 3>::Zero();
+  box.hi = Vec<T, 3>(T(double(nx) * dx), T(double(ny) * dx), T(double(nz) * dx));
+  lbm::Domain<3> fd;
+  fd.size = {nx, ny, nz};
+  for (int f = 0; f < 6; ++f) fd.set(lbm::Face(f), lbm::FaceCondition::no_slip());
+  solver::Solver<M> s(box, fd, {dx, dt, rho_f}, Collision(tau));
+  dem::Material<T> mat;
+  mat.density = T(o.rho_s);
+  mat.stiffness = T(o.stiffness);
+  mat.restitution = T(o.restitution);
+  mat.tangential_damping_ratio = T(1);
+  const int m = s.dem().add_material(mat);
+  s.dem().add_box(box.lo, box.hi, m);
+  const double r = o.diameter / 2;
+  s.dem().add_particle(Vec<T, 3>(box.hi[0] / 2, box.hi[1] / 2, T(o.release_bottom + r)),
+                       Vec<T, 3>::Zero(), T(r), m);
+  s.gravity = Vec<T, 3>(0, 0, T(-o.gravity));
+  s.settings.dem_substeps = o.dem_substeps;
+  s.initialize();
+
+  const double end = o.end_time > 0 ? o.end_time : 1.5 * o.release_bottom / cd.u_inf;
+  const long steps = std::lround(end / dt);
+  std::filesystem::create_directories(o.out);
+  io::CsvWriter csv(std::filesystem::path(o.out) / "settling_sphere.csv",
+                    {"t_s", "z_centre_m", "gap_m", "u_z_m_s", "re"});
+  double u_max = 0, t_max = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  long done = 0;
+  for (; done < steps; ++done) {
+    s.step();
+    const auto& P = s.dem().particles;
+    const double z = double(P.x[2][0]), u = -double(P.v[2][0]);
+    if (u > u_max) u_max = u, t_max = s.time();
+    if (done % o.output_every == 0) csv.row({s.time(), z, z - r, u, rho_f * u * o.diameter / mu_f});
+    if (z - r < 0.05 * o.diameter) break;  // touching down: the experiment's record ends
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << o.case_name << ": " << nx << " x " << ny << " x " << nz << " cells, tau " << tau
+            << ", " << s.dem_substeps() << " DEM sub-steps; max settling velocity " << u_max
+            << " m/s at t = " << t_max << " s (u_inf " << cd.u_inf << ", ratio " << u_max / cd.u_inf
+            << "), " << done << " steps, " << wall << " s\n";
+  summary["rho_f"] = rho_f;
+  summary["mu_f"] = mu_f;
+  summary["dx_m"] = dx;
+  summary["dt_s"] = dt;
+  summary["tau"] = tau;
+  summary["cells"] = io::Json::object();
+  summary["cells"]["x"] = double(nx);
+  summary["cells"]["y"] = double(ny);
+  summary["cells"]["z"] = double(nz);
+  summary["dem_substeps"] = double(s.dem_substeps());
+  summary["u_max_m_s"] = u_max;
+  summary["t_u_max_s"] = t_max;
+  summary["u_inf_unbounded_m_s"] = cd.u_inf;
+  summary["u_max_over_u_inf"] = u_max / cd.u_inf;
+  summary["re_max"] = rho_f * u_max * o.diameter / mu_f;
+  summary["steps"] = double(done);
+  summary["wall_s"] = wall;
+  summary["mlups"] = double(nx * ny * nz) * double(done) / wall / 1e6;
+  io::write_json(std::filesystem::path(o.out) / "summary.json", summary);
+  return 0;
+}
+
+template <class T, template <class, class> class Col>
+int pick_scheme(const Options& o, io::Json s) {
+  using C = Col<D3Q19, T>;
+  using namespace coupling;
+  if (o.scheme == "paper") return run<T, C, PaperPsm>(o, s);
+  if (o.weighting == "linear")
+    return run<T, C, Psm<PlaneCut, WeightLinear, SolidNobleTorczynski>>(o, s);
+  return run<T, C, Psm<PlaneCut, WeightTau, SolidNobleTorczynski>>(o, s);
+}
+template <class T>
+int pick_collision(const Options& o, io::Json s) {
+  if (o.collision == "trt") return pick_scheme<T, lbm::TRT>(o, s);
+  if (o.collision == "mrt") return pick_scheme<T, lbm::MRT>(o, s);
+  return pick_scheme<T, lbm::BGK>(o, s);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return io::run_main([&] {
+    Options o;
+    io::CommandLine cli("settling_sphere",
+                        "A sphere settling in a closed box (ten Cate et al. 2002, cases E1-E4), "
+                        "coupled LBM-DEM with the PSM");
+    cli.choice("--case", o.case_name, {"E1", "E2", "E3", "E4"}, "ten Cate et al. fluid (Table 1)");
+    cli.option("--rho-f", o.rho_f, "fluid density kg/m^3 (0: from the case)");
+    cli.option("--mu-f", o.mu_f, "fluid dynamic viscosity Pa s (0: from the case)");
+    cli.option("--rho-s", o.rho_s, "sphere density kg/m^3");
+    cli.option("--diameter", o.diameter, "sphere diameter m");
+    cli.option("--release-bottom", o.release_bottom, "height of the sphere's bottom at release m");
+    cli.option("--box-x", o.box_x, "box width m");
+    cli.option("--box-y", o.box_y, "box depth m");
+    cli.option("--box-z", o.box_z, "box height m");
+    cli.option("--gravity", o.gravity, "gravitational acceleration m/s^2");
+    cli.option("--cells-per-diameter", o.cells_per_diameter, "resolution d/dx");
+    cli.option("--u-lattice", o.u_lattice, "lattice speed of u_inf; sets dt (unless --tau)");
+    cli.option("--tau", o.tau, "relaxation time (0: from --u-lattice)");
+    cli.option("--end-time", o.end_time, "simulated time s (0: 1.5 release height / u_inf)");
+    cli.option("--stiffness", o.stiffness, "Hooke contact stiffness N/m (sphere-wall)");
+    cli.option("--restitution", o.restitution, "normal restitution coefficient");
+    cli.option("--dem-substeps", o.dem_substeps, "DEM sub-steps per LBM step (0: t_c/20)");
+    cli.option("--output-every", o.output_every, "steps between CSV rows");
+    cli.choice("--scheme", o.scheme, {"paper", "nt"},
+               "paper = EdgeLength + WeightTau + SolidMechSys (one particle per cell); nt = "
+               "PlaneCut + Noble-Torczynski with --weighting");
+    cli.choice("--weighting", o.weighting, {"tau", "linear"}, "PSM weighting for --scheme nt");
+    cli.choice("--collision", o.collision, {"bgk", "trt", "mrt"}, "fluid collision operator");
+    cli.choice("--real", o.real, {"double", "float"}, "floating-point type");
+    cli.option("--out", o.out, "output folder");
+    if (!cli.parse(argc, argv)) return 0;
+    for (auto [name, v] : {std::pair{"--rho-s", o.rho_s},
+                           {"--diameter", o.diameter},
+                           {"--box-x", o.box_x},
+                           {"--box-y", o.box_y},
+                           {"--box-z", o.box_z},
+                           {"--cells-per-diameter", o.cells_per_diameter},
+                           {"--u-lattice", o.u_lattice},
+                           {"--stiffness", o.stiffness}})
+      require(v > 0 && std::isfinite(v), name, " = ", v, " must be finite and > 0");
+    require(o.rho_f >= 0 && o.mu_f >= 0 && o.tau >= 0 && o.end_time >= 0,
+            "--rho-f, --mu-f, --tau and --end-time must be >= 0 (0 = default)");
+    require(o.tau == 0 || o.tau > 0.5, "--tau = ", o.tau, " must be > 0.5 (or 0)");
+    require(o.restitution > 0 && o.restitution <= 1, "--restitution = ", o.restitution,
+            " must lie in (0, 1]");
+    require(o.release_bottom > 0 && o.release_bottom + o.diameter < o.box_z,
+            "--release-bottom = ", o.release_bottom, " must leave the sphere inside the box (0, ",
+            o.box_z - o.diameter, ")");
+    require(o.dem_substeps >= 0 && o.output_every > 0,
+            "--dem-substeps must be >= 0 and --output-every > 0");
+    io::Json s = io::Json::object();
+    s["case"] = o.case_name;
+    s["rho_s"] = o.rho_s;
+    s["diameter_m"] = o.diameter;
+    s["cells_per_diameter"] = o.cells_per_diameter;
+    s["scheme"] = o.scheme;
+    s["weighting"] = o.scheme == "paper" ? std::string("tau") : o.weighting;
+    s["collision"] = o.collision;
+    s["real"] = o.real;
+    s["gravity_mode"] = "buoyancy";
+    s["reference"] = "ten Cate et al. 2002, Phys. Fluids 14:4012, Table 1";
+    if (o.real == "float") return pick_collision<float>(o, s);
+    return pick_collision<double>(o, s);
+  });
+}
