@@ -21,7 +21,7 @@ using test::Psm3;
 using test::Tank;
 
 using Dry = solver::DryModel<double, 3, dem::paper_law>;
-using Wet2 = solver::FluidModel<double, D2Q9, lbm::BGK<D2Q9, double>>;
+using Wet2 = solver::FluidModel<double, D2Q9, lbm::TRT<D2Q9, double>>;
 
 template <class E, class F>
 void expect_error(F&& f, const std::string& text) {
@@ -65,7 +65,7 @@ TEST(Solver, FluidOnlyUniformAcceleration) {
   lbm::Domain<2> d;
   d.size = {8, 6, 1};
   const solver::FluidUnits u{1e-4, 1e-3, 1000};
-  solver::Solver<Wet2> s(d, u, lbm::BGK<D2Q9, double>(0.8));
+  solver::Solver<Wet2> s(d, u, lbm::TRT<D2Q9, double>(0.8));
   s.fluid_acceleration = Vec<double, 2>(2e-3, -1e-3);
   s.run(50);
   const double lat = u.dt * u.dt / u.dx;

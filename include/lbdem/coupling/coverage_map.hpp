@@ -151,24 +151,45 @@ class CoverageMap {
       }
     }
     index_t k = begin_[static_cast<std::size_t>(p)];
-    std::array<index_t, D> x = lo;
     if (!box_nonempty(lo, hi)) {
       count_[static_cast<std::size_t>(p)] = 0;
       return;
     }
+    // Odometer over the rows (axes 1..D-1); along x only the chord of a ball outside which ε is
+    // zero for every estimator (the box corners are about half the box in 3D). `reach` bounds
+    // each axis offset; estimators that test cell edges or sub-cell points (EdgeLength,
+    // SubcellSampling) reach √D/2 − ½ further along a diagonal, hence the margin.
+    std::array<index_t, D> x = lo;
+    const T ball = reach + T(0.5) * std::sqrt(T(D)) - T(0.5);
+    const T reach2 = ball * ball;
     while (true) {
-      Vec<T, D> rel;
-      std::array<index_t, D> wrapped{};
-      for (int a = 0; a < D; ++a) {
-        rel[a] = T(x[a]) - centre[a];
-        const index_t n = grid_.extent[a];
-        wrapped[a] = ((x[a] % n) + n) % n;
+      T perp2 = 0;
+      for (int a = 1; a < D; ++a) {
+        const T d = T(x[a]) - centre[a];
+        perp2 += d * d;
       }
-      const T eps = estimator_.template coverage<T, D>(shape, rel);
-      if (eps > T(0))
-        entries_[static_cast<std::size_t>(k++)] = {grid_.index(wrapped),
-                                                   static_cast<std::int32_t>(p), eps};
-      int a = 0;  // odometer over the box, x fastest
+      if (perp2 < reach2) {
+        const T half = std::sqrt(reach2 - perp2);
+        const index_t x0 = std::max(lo[0], static_cast<index_t>(std::ceil(centre[0] - half)));
+        const index_t x1 = std::min(hi[0], static_cast<index_t>(std::floor(centre[0] + half)));
+        Vec<T, D> rel;
+        std::array<index_t, D> wrapped{};
+        for (int a = 1; a < D; ++a) {
+          rel[a] = T(x[a]) - centre[a];
+          const index_t n = grid_.extent[a];
+          wrapped[a] = ((x[a] % n) + n) % n;
+        }
+        const index_t nx = grid_.extent[0];
+        for (index_t xx = x0; xx <= x1; ++xx) {
+          rel[0] = T(xx) - centre[0];
+          wrapped[0] = ((xx % nx) + nx) % nx;
+          const T eps = estimator_.template coverage<T, D>(shape, rel);
+          if (eps > T(0))
+            entries_[static_cast<std::size_t>(k++)] = {grid_.index(wrapped),
+                                                       static_cast<std::int32_t>(p), eps};
+        }
+      }
+      int a = 1;  // next row
       while (a < D && ++x[a] > hi[a]) x[a] = lo[a], ++a;
       if (a == D) break;
     }
