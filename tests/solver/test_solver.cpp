@@ -136,6 +136,51 @@ TEST(Solver, CoupledMomentumBalance) {
       << "change " << change.transpose() << " impulse " << impulse.transpose();
 }
 
+// The same balance for disks (D2Q9; mass, force and momentum per unit depth, scalar torque).
+TEST(Solver, CoupledMomentumBalance2D) {
+  using Psm2 = solver::Model<
+      double, D2Q9, lbm::MRT<D2Q9, double>, lbm::AA, dem::paper_law,
+      coupling::Psm<coupling::PlaneCut, coupling::WeightLinear, coupling::SolidSuperposition>>;
+  const double dx = 1e-4, nu = 1e-6, tau = 0.7;
+  const double dt = (tau - 0.5) / 3 * dx * dx / nu;
+  dem::Domain<double, 2> box;
+  box.hi = Vec<double, 2>(24 * dx, 20 * dx);
+  box.periodic = {true, true};
+  lbm::Domain<2> fd;
+  fd.size = {24, 20, 1};
+  solver::Solver<Psm2> s(box, fd, {dx, dt, 1000}, lbm::MRT<D2Q9, double>(tau));
+  const int m = s.dem().add_material(glass());
+  s.dem().add_particle(Vec<double, 2>(6e-4, 7e-4), Vec<double, 2>(2e-3, -1e-3), 3.5e-4, m);
+  s.dem().add_particle(Vec<double, 2>(1.7e-3, 1.3e-3), Vec<double, 2>(-1e-3, 0), 3.1e-4, m);
+  s.dem().particles.set_omega(0, dem::Ang<double, 2>::Constant(5.0));
+  s.gravity = Vec<double, 2>(0.5, -2.0);
+  auto total = [&] {
+    Vec<double, 2> p = Vec<double, 2>::Zero();
+    for (const auto& r : s.fluid().runs())
+      for (index_t c = r.begin; c < r.end; ++c) {
+        double f[D2Q9::Q];
+        s.fluid().populations(c, f);
+        for (int i = 0; i < D2Q9::Q; ++i)
+          for (int a = 0; a < 2; ++a) p[a] += f[i] * D2Q9::c[i][a];
+      }
+    p *= 1000 * std::pow(dx, 3) / dt;  // rho dx^D * dx/dt, per unit depth
+    const auto& P = s.dem().particles;
+    for (index_t i = 0; i < P.size(); ++i) p += P.mass[std::size_t(i)] * P.velocity(i);
+    return p;
+  };
+  const Vec<double, 2> p0 = total();
+  const int steps = 40;
+  s.run(steps);
+  Vec<double, 2> impulse = Vec<double, 2>::Zero();
+  for (index_t i = 0; i < 2; ++i)
+    impulse += (s.dem().particles.mass[std::size_t(i)] - 1000 * s.dem().particles.volume(i)) *
+               s.gravity * (steps * dt);
+  const Vec<double, 2> change = total() - p0;
+  EXPECT_GT(std::abs(s.dem().particles.t_ext[0][0]), 0.0) << "the spinning disk feels a torque";
+  EXPECT_LT((change - impulse).norm(), 1e-12 * p0.norm())
+      << "change " << change.transpose() << " impulse " << impulse.transpose();
+}
+
 TEST(Solver, GuardsAndInputErrors) {
   const double dx = 1e-4;
   auto b = periodic_box(12, dx, 1e-3);
