@@ -9,17 +9,19 @@
 #include <vector>
 
 #include "lbdem/lbm.hpp"
+#include "scenes.hpp"
 
 namespace {
 using namespace lbdem;
 using lattice::D2Q9;
 using lattice::D3Q19;
+using test::bed_max_speed;
+using test::glass;
+using test::Psm3;
+using test::Tank;
 
 using Dry = solver::DryModel<double, 3, dem::paper_law>;
-using Wet2 = solver::FluidModel<double, D2Q9, lbm::BGK<D2Q9, double>>;
-using Psm3 = solver::Model<
-    double, D3Q19, lbm::BGK<D3Q19, double>, lbm::AA, dem::paper_law,
-    coupling::Psm<coupling::PlaneCut, coupling::WeightTau, coupling::SolidNobleTorczynski>>;
+using Wet2 = solver::FluidModel<double, D2Q9, lbm::TRT<D2Q9, double>>;
 
 template <class E, class F>
 void expect_error(F&& f, const std::string& text) {
@@ -29,14 +31,6 @@ void expect_error(F&& f, const std::string& text) {
   } catch (const E& e) {
     EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
   }
-}
-
-dem::Material<double> glass() {
-  dem::Material<double> m;
-  m.density = 2500;
-  m.stiffness = 1.0;  // soft: t_c ~ 0.7 ms, a few DEM sub-steps per LBM step
-  m.restitution = 0.5;
-  return m;
 }
 
 TEST(Solver, DryModelHoldsNoLattice) {
@@ -71,7 +65,7 @@ TEST(Solver, FluidOnlyUniformAcceleration) {
   lbm::Domain<2> d;
   d.size = {8, 6, 1};
   const solver::FluidUnits u{1e-4, 1e-3, 1000};
-  solver::Solver<Wet2> s(d, u, lbm::BGK<D2Q9, double>(0.8));
+  solver::Solver<Wet2> s(d, u, lbm::TRT<D2Q9, double>(0.8));
   s.fluid_acceleration = Vec<double, 2>(2e-3, -1e-3);
   s.run(50);
   const double lat = u.dt * u.dt / u.dx;
@@ -142,6 +136,51 @@ TEST(Solver, CoupledMomentumBalance) {
       << "change " << change.transpose() << " impulse " << impulse.transpose();
 }
 
+// The same balance for disks (D2Q9; mass, force and momentum per unit depth, scalar torque).
+TEST(Solver, CoupledMomentumBalance2D) {
+  using Psm2 = solver::Model<
+      double, D2Q9, lbm::MRT<D2Q9, double>, lbm::AA, dem::paper_law,
+      coupling::Psm<coupling::PlaneCut, coupling::WeightLinear, coupling::SolidSuperposition>>;
+  const double dx = 1e-4, nu = 1e-6, tau = 0.7;
+  const double dt = (tau - 0.5) / 3 * dx * dx / nu;
+  dem::Domain<double, 2> box;
+  box.hi = Vec<double, 2>(24 * dx, 20 * dx);
+  box.periodic = {true, true};
+  lbm::Domain<2> fd;
+  fd.size = {24, 20, 1};
+  solver::Solver<Psm2> s(box, fd, {dx, dt, 1000}, lbm::MRT<D2Q9, double>(tau));
+  const int m = s.dem().add_material(glass());
+  s.dem().add_particle(Vec<double, 2>(6e-4, 7e-4), Vec<double, 2>(2e-3, -1e-3), 3.5e-4, m);
+  s.dem().add_particle(Vec<double, 2>(1.7e-3, 1.3e-3), Vec<double, 2>(-1e-3, 0), 3.1e-4, m);
+  s.dem().particles.set_omega(0, dem::Ang<double, 2>::Constant(5.0));
+  s.gravity = Vec<double, 2>(0.5, -2.0);
+  auto total = [&] {
+    Vec<double, 2> p = Vec<double, 2>::Zero();
+    for (const auto& r : s.fluid().runs())
+      for (index_t c = r.begin; c < r.end; ++c) {
+        double f[D2Q9::Q];
+        s.fluid().populations(c, f);
+        for (int i = 0; i < D2Q9::Q; ++i)
+          for (int a = 0; a < 2; ++a) p[a] += f[i] * D2Q9::c[i][a];
+      }
+    p *= 1000 * std::pow(dx, 3) / dt;  // rho dx^D * dx/dt, per unit depth
+    const auto& P = s.dem().particles;
+    for (index_t i = 0; i < P.size(); ++i) p += P.mass[std::size_t(i)] * P.velocity(i);
+    return p;
+  };
+  const Vec<double, 2> p0 = total();
+  const int steps = 40;
+  s.run(steps);
+  Vec<double, 2> impulse = Vec<double, 2>::Zero();
+  for (index_t i = 0; i < 2; ++i)
+    impulse += (s.dem().particles.mass[std::size_t(i)] - 1000 * s.dem().particles.volume(i)) *
+               s.gravity * (steps * dt);
+  const Vec<double, 2> change = total() - p0;
+  EXPECT_GT(std::abs(s.dem().particles.t_ext[0][0]), 0.0) << "the spinning disk feels a torque";
+  EXPECT_LT((change - impulse).norm(), 1e-12 * p0.norm())
+      << "change " << change.transpose() << " impulse " << impulse.transpose();
+}
+
 TEST(Solver, GuardsAndInputErrors) {
   const double dx = 1e-4;
   auto b = periodic_box(12, dx, 1e-3);
@@ -185,6 +224,46 @@ TEST(Solver, GuardsAndInputErrors) {
   expect_error<InputError>(
       [&] { solver::Solver<Psm3> s(bad.dem, bad.fluid, bad.units, lbm::BGK<D3Q19, double>(0.8)); },
       "fluid density rho = -1 kg/m^3 must be finite and > 0");
+}
+
+TEST(Solver, BedAtRestStaysAtRest) {
+  const double v = bed_max_speed(2000);
+  EXPECT_LT(v, 1e-12) << "max particle speed " << v << " m/s after 2000 steps";
+}
+
+// Gravity in both phases: the fluid builds its hydrostatic pressure gradient and the PSM force on
+// a sphere resting on the floor carries the buoyancy ρ_f V g (no buoyancy term in the DEM).
+TEST(Solver, HydrostaticBuoyancyInBothMode) {
+  const double dx = 1e-4, r = 4e-4;
+  // nu = 1e-4 m^2/s gives dt = 1e-5 s and a lattice gravity of 1e-5: the hydrostatic density
+  // varies by 3 g H = 6e-4 over the tank (water's nu would make it 0.1 per step: no LBM).
+  Tank t(24, 20, dx, 0.8, 1e-4);
+  auto& s = t.s;
+  auto mat = glass();
+  mat.stiffness = 20;
+  const int m = s.dem().add_material(mat);
+  dem::Wall<double, 3> floor;
+  floor.point = Vec<double, 3>::Zero();
+  floor.normal = Vec<double, 3>::UnitZ();
+  floor.material = m;
+  s.dem().add_wall(floor);
+  s.gravity = Vec<double, 3>(0, 0, -9.81);
+  s.settings.gravity_mode = solver::GravityMode::both;
+  const double V = 4.0 / 3 * M_PI * r * r * r;
+  // Resting on the floor at the overlap that balances the buoyant weight (m − ρ_f V) g.
+  const double delta = (2500 - 1000) * V * 9.81 / mat.stiffness;
+  s.dem().add_particle(Vec<double, 3>(12 * dx, 12 * dx, r - delta), Vec<double, 3>::Zero(), r, m);
+  s.run(1500);
+  const double ratio = s.dem().particles.f_ext[2][0] / (1000 * V * 9.81);
+  // In static equilibrium each covered cell balances -grad p + (1 - B) rho g + f_solid = 0, so the
+  // particle carries rho g sum_cells B, not rho g V: the weighting decides the buoyancy.
+  double sum_b = 0;
+  for (const auto& run : s.fluid().runs())
+    for (index_t c = run.begin; c < run.end; ++c) sum_b += s.coupling().weight_sum(c, 0.8);
+  const double expected = sum_b * dx * dx * dx / V;
+  if (std::getenv("LBDEM_PRINT"))
+    std::printf("buoyancy ratio %.5f, sum B / V %.5f\n", ratio, expected);
+  EXPECT_NEAR(ratio, expected, 0.01);
 }
 
 }  // namespace

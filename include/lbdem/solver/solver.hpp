@@ -53,6 +53,7 @@ struct Settings {
   double dem_step_fraction = 1.0 / 20;  ///< Δt_DEM = fraction × t_c (Hooke)
   double min_cells_per_diameter = 6;    ///< warn below (DESIGN.md §6)
   double min_density_ratio = 1.0;       ///< refuse ρ_s/ρ_f below (see docs/guide-coupling.md)
+  double max_hydrostatic_density_variation = 0.02;  ///< warn above 3 |g| H (lattice units)
 };
 
 namespace detail {
@@ -265,8 +266,18 @@ class Solver {
       const double r = double(P.mass[s]) / (double(P.volume(i)) * units_.rho);
       if (r < ratio) ratio = r, light = i;
     }
+    if constexpr (coupled) {
+      if constexpr (std::is_same_v<typename M::coupling::solid, coupling::SolidMechSys>)
+        warn(
+            "the SolidMechSys operator (PaperPsm) bounces whole populations about u_s, so a fully "
+            "covered cell's velocity flips to 2 u_s - u each step; with the explicit coupling a "
+            "free particle's velocity difference to its interior fluid grows by 1 + 2 rho_f V / m "
+            "per step (measured: a settling sphere diverges within 20-70 steps for rho_s/rho_f "
+            "up to 3.1). Use SolidNobleTorczynski for moving particles; see "
+            "docs/guide-coupling.md");
+    }
     const double cpd = 2 * rmin / units_.dx;
-    if (cpd < settings.min_cells_per_diameter)
+    if (cpd < settings.min_cells_per_diameter * (1 - 1e-9))
       warn(message("the smallest particle spans ", cpd, " cells per diameter, fewer than ",
                    settings.min_cells_per_diameter,
                    ": drag and torque lose accuracy (see docs/validation-coupling.md)"));
