@@ -4,7 +4,7 @@
     /usr/bin/python3 tests/io/check_with_vtk.py [folder]
 
 Every .vti/.vtp under the folder (default: $TMPDIR/lbdem_io_tests, left by io_tests) must load
-with points and arrays. Files named like io_vtk_samples' output (grid_*, flat_*, particles_*,
+with points and arrays. Files named like io_vtk_samples. output (sample_*,
 series.pvd) are also checked value by value. Exit status 1 on any problem.
 """
 import glob
@@ -31,7 +31,7 @@ def expect(cond, what):
 
 def check_sample(name, d):
     pd, cd = d.GetPointData(), d.GetCellData()
-    if name.startswith("grid_"):
+    if name.startswith("sample_grid_"):
         expect(d.GetDimensions() == (5, 4, 3), f"{name}: dimensions {d.GetDimensions()}")
         expect(abs(d.GetSpacing()[0] - 0.1) < 1e-15, f"{name}: spacing {d.GetSpacing()}")
         rho = values(pd.GetArray("density"))
@@ -45,11 +45,11 @@ def check_sample(name, d):
                f"{name}: cell pressure")
         expect(pd.GetScalars().GetName() == "density", f"{name}: active scalars")
         expect(pd.GetVectors().GetName() == "velocity", f"{name}: active vectors")
-    elif name.startswith("flat_"):
+    elif name.startswith("sample_flat_"):
         expect(d.GetDimensions() == (6, 5, 1), f"{name}: dimensions {d.GetDimensions()}")
         expect(d.GetNumberOfCells() == 20, f"{name}: {d.GetNumberOfCells()} cells")
         expect(cd.GetArray("velocity").GetComponent(19, 2) == 0.0, f"{name}: padded z")
-    elif name.startswith("particles_"):
+    elif name.startswith("sample_particles_"):
         expect(d.GetNumberOfPoints() == 3 and d.GetNumberOfVerts() == 3, f"{name}: points/verts")
         expect(d.GetPoint(1) == (0.1, 0.0, 0.05), f"{name}: point 1 = {d.GetPoint(1)}")
         expect(values(pd.GetArray("id")) == [7, 8, 9], f"{name}: ids")

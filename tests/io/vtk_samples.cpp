@@ -35,14 +35,14 @@ int main(int argc, char** argv) {
       img.scalar("density", rho.data())
           .vector("velocity", {ux.data(), uy.data(), uz.data()})
           .cell_scalar("pressure", cell.data());
-      img.write(dir / ("grid_" + tag + ".vti"), opt);
+      img.write(dir / ("sample_grid_" + tag + ".vti"), opt);
       io::ImageData flat(io::Centering::cell, {nx, ny, 1});
       flat.scalar("density", rho.data()).vector("velocity", {ux.data(), uy.data(), nullptr});
-      flat.write(dir / ("flat_" + tag + ".vti"), opt);
+      flat.write(dir / ("sample_flat_" + tag + ".vti"), opt);
       io::PolyData p(3);
       p.points({x.data(), y.data(), z.data()}).scalar("radius", r.data()).scalar("id", id.data());
-      p.write(dir / ("particles_" + tag + ".vtp"), opt);
-      pvd.add(0.1 * k, dir / ("grid_" + tag + ".vti"));
+      p.write(dir / ("sample_particles_" + tag + ".vtp"), opt);
+      pvd.add(0.1 * k, dir / ("sample_grid_" + tag + ".vti"));
     }
     return 0;
   });
