@@ -4,7 +4,7 @@
     /usr/bin/python3 tests/io/check_with_vtk.py [folder]
 
 Every .vti/.vtp under the folder (default: $TMPDIR/lbdem_io_tests, left by io_tests) must load
-with points and arrays. Files named like io_vtk_samples. output (sample_*,
+with points and arrays. Files named like io_vtk_samples' output (sample_*,
 series.pvd) are also checked value by value. Exit status 1 on any problem.
 """
 import glob
