@@ -188,7 +188,13 @@ class CheckpointReader {
       : path_(path) {
     std::ifstream is(path, std::ios::binary);
     require(static_cast<bool>(is), "cannot open checkpoint '", path.string(), "'");
-    data_.assign(std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>());
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    require(!ec, "cannot read the size of checkpoint '", path.string(), "'");
+    data_.resize(static_cast<std::size_t>(size));
+    is.read(data_.data(), static_cast<std::streamsize>(data_.size()));
+    require(static_cast<std::size_t>(is.gcount()) == data_.size(), "cannot read checkpoint '",
+            path.string(), "'");
     std::array<char, 8> magic{};
     take(magic.data(), magic.size());
     require(magic == detail::checkpoint_magic, "'", path.string(), "' is not an lbdem checkpoint");
