@@ -188,9 +188,11 @@ while [[ $# -gt 0 ]]; do
   [[ -x "$bin" ]] || { echo "error: not an executable: $bin" >&2; exit 2; }
   out="$run_dir/ours_$(basename "$bin").json"
   echo "running $bin ${extra[*]:-}" >&2
+  load_begin
   "$bin" --benchmark_format=json --benchmark_out="$out" --benchmark_out_format=json \
     "${extra[@]}" >/dev/null
-  ours_json+=("$out")
+  load_end
+  ours_json+=("$out=$others")
 done
 
 echo "load at end:   $(uptime | sed 's/.*load average: //')"
@@ -219,9 +221,10 @@ skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "thre
         "iterations", "real_time", "cpu_time", "time_unit", "family_index",
         "per_family_instance_index", "aggregate_name", "aggregate_unit", "label", "error_occurred",
         "error_message"}
-for path in sys.argv[2:]:
+for arg in sys.argv[2:]:
+    path, others = arg.rsplit("=", 1)
     data = json.load(open(path))
-    print(f"\nours: {path.rsplit('/', 1)[-1][5:-5]}")
+    print(f"\nours: {path.rsplit('/', 1)[-1][5:-5]} (others {others} over the whole binary)")
     for b in data.get("benchmarks", []):
         counters = {k: v for k, v in b.items() if k not in skip and isinstance(v, (int, float))}
         text = "  ".join(f"{k}={fmt(v)}" for k, v in counters.items())
