@@ -229,6 +229,24 @@ for arg in sys.argv[2:]:
         counters = {k: v for k, v in b.items() if k not in skip and isinstance(v, (int, float))}
         text = "  ".join(f"{k}={fmt(v)}" for k, v in counters.items())
         print(f"  {b['name']:<50} {text}")
+        # Same-job ratios: MLUPS against Palabos, particle-steps/s against the DEM peers, at the
+        # rank count equal to the benchmark's thread count.
+        threads = counters.get("threads")
+        if threads is None and "threads:" in b["name"]:
+            threads = float(b["name"].split("threads:")[1].split("/")[0])
+        ranks = str(int(threads)) if threads else "1"
+        ratios = []
+        for counter, peers in (("MLUPS", ("Palabos",)),
+                               ("particle_steps_per_s", ("LIGGGHTS", "LAMMPS"))):
+            if counter not in counters:
+                continue
+            for peer in peers:
+                for (code, _case, r, _unit), runs in groups.items():
+                    if code == peer and r == ranks:
+                        best = min(runs, key=lambda x: x[1])[0]
+                        ratios.append(f"{counters[counter] / best:.2f}x {peer} best ({ranks} rank)")
+        if ratios:
+            print(f"  {'':<50} = " + ", ".join(ratios))
 EOF
 echo
 echo "raw results: $results; logs: $run_dir"
