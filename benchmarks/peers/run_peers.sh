@@ -188,9 +188,11 @@ while [[ $# -gt 0 ]]; do
   [[ -x "$bin" ]] || { echo "error: not an executable: $bin" >&2; exit 2; }
   out="$run_dir/ours_$(basename "$bin").json"
   echo "running $bin ${extra[*]:-}" >&2
+  load_begin
   "$bin" --benchmark_format=json --benchmark_out="$out" --benchmark_out_format=json \
     "${extra[@]}" >/dev/null
-  ours_json+=("$out")
+  load_end
+  ours_json+=("$out=$others")
 done
 
 echo "load at end:   $(uptime | sed 's/.*load average: //')"
@@ -219,13 +221,32 @@ skip = {"name", "run_name", "run_type", "repetitions", "repetition_index", "thre
         "iterations", "real_time", "cpu_time", "time_unit", "family_index",
         "per_family_instance_index", "aggregate_name", "aggregate_unit", "label", "error_occurred",
         "error_message"}
-for path in sys.argv[2:]:
+for arg in sys.argv[2:]:
+    path, others = arg.rsplit("=", 1)
     data = json.load(open(path))
-    print(f"\nours: {path.rsplit('/', 1)[-1][5:-5]}")
+    print(f"\nours: {path.rsplit('/', 1)[-1][5:-5]} (others {others} over the whole binary)")
     for b in data.get("benchmarks", []):
         counters = {k: v for k, v in b.items() if k not in skip and isinstance(v, (int, float))}
         text = "  ".join(f"{k}={fmt(v)}" for k, v in counters.items())
         print(f"  {b['name']:<50} {text}")
+        # Same-job ratios: MLUPS against Palabos, particle-steps/s against the DEM peers, at the
+        # rank count equal to the benchmark's thread count.
+        threads = counters.get("threads")
+        if threads is None and "threads:" in b["name"]:
+            threads = float(b["name"].split("threads:")[1].split("/")[0])
+        ranks = str(int(threads)) if threads else "1"
+        ratios = []
+        for counter, peers in (("MLUPS", ("Palabos",)),
+                               ("particle_steps_per_s", ("LIGGGHTS", "LAMMPS"))):
+            if counter not in counters:
+                continue
+            for peer in peers:
+                for (code, _case, r, _unit), runs in groups.items():
+                    if code == peer and r == ranks:
+                        best = min(runs, key=lambda x: x[1])[0]
+                        ratios.append(f"{counters[counter] / best:.2f}x {peer} best ({ranks} rank)")
+        if ratios:
+            print(f"  {'':<50} = " + ", ".join(ratios))
 EOF
 echo
 echo "raw results: $results; logs: $run_dir"

@@ -1,1 +1,34 @@
-lbdem_add_test(io_tests SOURCES test_cli.cpp test_csv.cpp test_json.cpp test_vtk.cpp test_umbrella.cpp test_checkpoint.cpp test_progress.cpp)
+lbdem_add_test(io_tests SOURCES test_cli.cpp test_csv.cpp test_json.cpp test_vtk.cpp
+  test_umbrella.cpp test_checkpoint.cpp test_progress.cpp)
+
+# Compile-fail tests: a misuse must be rejected by the concept, and the compiler's message must
+# name it (PASS_REGULAR_EXPRESSION), so that users see which requirement they broke.
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+foreach(_case IN ITEMS "cli_unsupported_type;CliValue" "vtk_unsupported_type;VtkScalar")
+  list(GET _case 0 _file)
+  list(GET _case 1 _concept)
+  add_test(NAME io.compile_fail.${_file}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+      -I${_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${_file}.cpp)
+  set_tests_properties(io.compile_fail.${_file} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${_concept}" LABELS unit)
+endforeach()
+
+# Optional: load sample files with VTK's own readers when Debian's python3-vtk9 is installed
+# (`apt-get install -y python3-vtk9`). Configure-time probe; skipped silently otherwise.
+add_executable(io_vtk_samples vtk_samples.cpp)
+target_link_libraries(io_vtk_samples PRIVATE lbdem::lbdem lbdem_project_options)
+find_program(LBDEM_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(LBDEM_SYSTEM_PYTHON3)
+  execute_process(COMMAND ${LBDEM_SYSTEM_PYTHON3} -c "import vtk"
+    RESULT_VARIABLE _no_vtk OUTPUT_QUIET ERROR_QUIET)
+  if(_no_vtk EQUAL 0)
+    set(_dir ${CMAKE_CURRENT_BINARY_DIR}/vtk_samples)
+    add_test(NAME io.vtk_samples.write COMMAND io_vtk_samples ${_dir})
+    add_test(NAME io.vtk_samples.read_with_vtk
+      COMMAND ${LBDEM_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_with_vtk.py ${_dir})
+    set_tests_properties(io.vtk_samples.write PROPERTIES FIXTURES_SETUP io_vtk_samples LABELS unit)
+    set_tests_properties(io.vtk_samples.read_with_vtk PROPERTIES
+      FIXTURES_REQUIRED io_vtk_samples LABELS unit)
+  endif()
+endif()
