@@ -56,6 +56,7 @@ struct Run {
   std::string collision = "bgk";
   std::string scheme = "psm";
   double smagorinsky = 0.0;
+  double hydro_radius = 0;  // fluid radius / contact radius; 0: 0.8 in 2D, 1 in 3D
   double t_end = 0.5;
   double csv_every = 0.005;
   double vtk_every = 0.05;
@@ -190,6 +191,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r) {
   lo[D - 1] = c.diameter, hi[D - 1] = c.column_height() - 2 * c.diameter;
   const double phi0 = dem::solid_fraction(s.dem(), lo, hi);
   s.gravity = -c.gravity * lbdem::Vec<double, D>::Unit(D - 1);
+  s.settings.hydrodynamic_radius_ratio = r.hydro_radius > 0 ? r.hydro_radius : (D == 2 ? 0.8 : 1.0);
   s.initialize();
   std::cout << n << " grains, solid fraction " << phi0 << "; fluid " << cells[0] << " x "
             << cells[1] << (D == 3 ? " x " + std::to_string(cells[2]) : std::string())
@@ -256,7 +258,9 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r) {
   inputs["dim"] = D, inputs["cells_per_diameter"] = r.cells_per_diameter;
   inputs["tau"] = conv.tau(), inputs["u_lattice"] = r.u_lattice, inputs["viscosity"] = r.viscosity;
   inputs["fluid_density"] = r.fluid_density, inputs["collision"] = r.collision;
-  inputs["smagorinsky"] = r.smagorinsky, inputs["scheme"] = r.scheme;
+  inputs["smagorinsky"] = r.smagorinsky,
+  inputs["hydrodynamic_radius_ratio"] = s.settings.hydrodynamic_radius_ratio,
+  inputs["scheme"] = r.scheme;
   inputs["diameter"] = c.diameter, inputs["polydispersity"] = c.polydispersity;
   inputs["density"] = c.density, inputs["column_length"] = c.column_length;
   inputs["aspect_ratio"] = c.aspect_ratio, inputs["column_height"] = c.column_height();
@@ -289,11 +293,17 @@ int dispatch(dem::ColumnCollapse<double>& c, const Run& r) {
   using L = std::conditional_t<D == 2, lbdem::lattice::D2Q9, lbdem::lattice::D3Q19>;
   using BGK = lbm::BGK<L, double>;
   using TRT = lbm::TRT<L, double>;
-  if (r.scheme == "paper")  // MechSys: edge-length coverage, one particle per cell
-    return r.collision == "bgk" ? simulate<D, BGK, coupling::PaperPsm>(c, r)
-                                : simulate<D, TRT, coupling::PaperPsm>(c, r);
-  return r.collision == "bgk" ? simulate<D, BGK, coupling::Psm<>>(c, r)
-                              : simulate<D, TRT, coupling::Psm<>>(c, r);
+  // psm: plane-cut coverage, B = ε, Noble–Torczynski — the most accurate drag at 6–8 cells per
+  // diameter (docs/validation-coupling.md). edge: the paper's coverage and weighting (MechSys's
+  // edge length, B(ε, τ), one particle per cell) with the Noble–Torczynski operator: MechSys's
+  // own operator (coupling::PaperPsm) diverges with moving grains in an explicit coupling without
+  // its population limiter (docs/guide-coupling.md), so the driver does not offer it.
+  using Accurate = coupling::Psm<coupling::PlaneCut, coupling::WeightLinear>;
+  using Edge = coupling::Psm<coupling::EdgeLength, coupling::WeightTau,
+                             coupling::SolidNobleTorczynski, true>;
+  if (r.scheme == "edge")
+    return r.collision == "bgk" ? simulate<D, BGK, Edge>(c, r) : simulate<D, TRT, Edge>(c, r);
+  return r.collision == "bgk" ? simulate<D, BGK, Accurate>(c, r) : simulate<D, TRT, Accurate>(c, r);
 }
 
 }  // namespace
@@ -318,8 +328,12 @@ int main(int argc, char** argv) {
     cli.option("--fluid-density", r.fluid_density, "fluid density (kg/m^3)");
     cli.choice("--collision", r.collision, {"bgk", "trt"}, "fluid collision operator");
     cli.option("--smagorinsky", r.smagorinsky, "Smagorinsky constant (0: no eddy viscosity)");
-    cli.choice("--scheme", r.scheme, {"psm", "paper"},
-               "psm: plane-cut coverage, Noble-Torczynski; paper: MechSys's PSM");
+    cli.option("--hydro-radius", r.hydro_radius,
+               "radius the fluid sees / contact radius; 0: 0.8 in 2D (touching disks would seal "
+               "the pores), 1 in 3D");
+    cli.choice("--scheme", r.scheme, {"psm", "edge"},
+               "psm: plane-cut coverage, B = eps, Noble-Torczynski; edge: the paper's edge-length "
+               "coverage and B(eps, tau), one particle per cell");
     cli.option("--diameter", c.diameter, "mean grain diameter (m)");
     cli.option("--polydispersity", c.polydispersity, "radii uniform in r (1 +- p)");
     cli.option("--density", c.density, "grain density (kg/m^3)");

@@ -1,6 +1,6 @@
 # Dense (frictionless deposition) and loose (deposition with friction 1) columns of the default
 # scene, 1 s of flow each. Rondon et al. 2011 measured the dense run-out at about half the loose
-# one; we require dense/loose in [0.3, 0.8] (measured here: 1.21 / 2.08 = 0.58 at phi 0.837 vs
+# one; we require dense/loose in [0.3, 0.8] (measured here: 1.93 / 2.85 = 0.68 at phi 0.837 vs
 # 0.776, see docs/validation.md).
 function(runout packing out_var phi_var)
   execute_process(COMMAND ${EXE} --packing-friction ${packing} --t-end 1.0 --vtk-every 0

@@ -53,6 +53,10 @@ struct Settings {
   double dem_step_fraction = 1.0 / 20;  ///< Δt_DEM = fraction × t_c (Hooke)
   double min_cells_per_diameter = 6;    ///< warn below (DESIGN.md §6)
   double min_density_ratio = 1.0;       ///< refuse ρ_s/ρ_f below (see docs/guide-coupling.md)
+  /// Radius the fluid sees, as a fraction of the contact radius. 2D disks in contact seal the
+  /// pore space (no flow between touching disks); a ratio below 1 (e.g. 0.8, Kumar, Soga &
+  /// Delenne 2012) reopens it. 1 in 3D, where pores connect anyway.
+  double hydrodynamic_radius_ratio = 1.0;
   double max_hydrostatic_density_variation = 0.02;  ///< warn above 3 |g| H (lattice units)
 };
 
@@ -256,6 +260,9 @@ class Solver {
   }
 
   void check_particles() {
+    require(settings.hydrodynamic_radius_ratio > 0 && settings.hydrodynamic_radius_ratio <= 1,
+            "Solver: hydrodynamic radius ratio = ", settings.hydrodynamic_radius_ratio,
+            " must be in (0, 1]");
     const auto& P = dem_->particles;
     if (P.size() == 0) return;
     double rmin = INFINITY, ratio = INFINITY;
@@ -276,7 +283,7 @@ class Solver {
             "up to 3.1). Use SolidNobleTorczynski for moving particles; see "
             "docs/guide-coupling.md");
     }
-    const double cpd = 2 * rmin / units_.dx;
+    const double cpd = 2 * rmin * settings.hydrodynamic_radius_ratio / units_.dx;
     if (cpd < settings.min_cells_per_diameter * (1 - 1e-9))
       warn(message("the smallest particle spans ", cpd, " cells per diameter, fewer than ",
                    settings.min_cells_per_diameter,
@@ -298,7 +305,7 @@ class Solver {
     for (std::size_t i = 0; i < np; ++i) {
       const auto ii = static_cast<index_t>(i);
       centres_[i] = to_lattice_position(P.position(ii));
-      radii_[i] = T(double(P.radius[i]) * inv_dx);
+      radii_[i] = T(double(P.radius[i]) * settings.hydrodynamic_radius_ratio * inv_dx);
       velocities_[i] = P.velocity(ii) * T(v_scale);
       omegas_[i] = P.omega(ii) * T(units_.dt);
     }
