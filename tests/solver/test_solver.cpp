@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <string>
 #include <vector>
 
@@ -39,9 +41,10 @@ TEST(Solver, DryModelHoldsNoLattice) {
   static_assert(std::is_same_v<S::fluid_type, solver::detail::Empty>);
   static_assert(!solver::Solver<Wet2>::has_particles && solver::Solver<Wet2>::has_fluid);
   static_assert(solver::Solver<Psm3>::coupled);
-  // No population storage, no fluid object: the solver is the DEM system plus a few scalars and
-  // (empty) staging vectors.
-  EXPECT_LE(sizeof(S), sizeof(S::dem_type) + 256) << "sizeof(Solver<Dry>) = " << sizeof(S);
+  // No population storage, no fluid object: the solver is the DEM system, its settings, a few
+  // scalars and (empty) staging vectors (the margin is for those, not for any fluid member).
+  EXPECT_LE(sizeof(S), sizeof(S::dem_type) + sizeof(solver::Settings) + 256)
+      << "sizeof(Solver<Dry>) = " << sizeof(S);
   EXPECT_GT(sizeof(solver::Solver<Psm3>), sizeof(S) + sizeof(solver::Solver<Psm3>::fluid_type) / 2);
 }
 
@@ -224,6 +227,26 @@ TEST(Solver, GuardsAndInputErrors) {
   expect_error<InputError>(
       [&] { solver::Solver<Psm3> s(bad.dem, bad.fluid, bad.units, lbm::BGK<D3Q19, double>(0.8)); },
       "fluid density rho = -1 kg/m^3 must be finite and > 0");
+}
+
+// The fluid sees particles of radius ratio × r (2D packings need it to keep pores open): the
+// mapped solid volume is 4/3 π (ratio r/Δx)³ cell volumes, within one cell volume (the coverage
+// estimator's accuracy); a ratio outside (0, 1] is refused.
+TEST(Solver, HydrodynamicRadiusRatioShrinksTheMappedParticle) {
+  const double dx = 1e-4;
+  auto b = periodic_box(16, dx, 1e-3);
+  solver::Solver<Psm3> s(b.dem, b.fluid, b.units, lbm::BGK<D3Q19, double>(0.8));
+  const int m = s.dem().add_material(glass());
+  s.dem().add_particle(Vec<double, 3>::Constant(8e-4), Vec<double, 3>::Zero(), 3e-4, m);
+  s.settings.min_cells_per_diameter = 0;
+  s.settings.hydrodynamic_radius_ratio = 0.8;
+  s.step();
+  const double rh = 0.8 * 3.0;  // cells
+  EXPECT_NEAR(s.coupling().coverage().covered_volume(0),
+              4.0 / 3.0 * std::numbers::pi * rh * rh * rh, 1.0);
+  s.settings.hydrodynamic_radius_ratio = 1.5;
+  expect_error<InputError>([&] { s.initialize(); },
+                           "hydrodynamic radius ratio = 1.5 must be in (0, 1]");
 }
 
 TEST(Solver, BedAtRestStaysAtRest) {
