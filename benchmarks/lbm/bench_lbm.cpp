@@ -10,7 +10,9 @@
 //   build/gcc/benchmarks/lbm/lbm_bench --benchmark_filter=D3Q19
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -144,9 +146,17 @@ int main(int argc, char** argv) {
                                 std::to_string(g_triad[t] / 1e9));
   }
   set_threads(2);
-  add_lattice<lattice::D3Q19>(160, 8);
-  add_lattice<lattice::D2Q9>(2896, 8);
-  add_lattice<lattice::D3Q27>(160, 6);
+  // Box sizes: LBDEM_BENCH_N3D / LBDEM_BENCH_N2D override the defaults. A virtual machine may
+  // report a large shared L3 (480 MiB here): the AA pattern's single array must exceed it by a
+  // wide margin (256³ D3Q19 double = 2.5 GB) or its figures include cache hits.
+  auto env_size = [](const char* name, int fallback) {
+    const char* v = std::getenv(name);
+    return v ? std::max(16, std::atoi(v)) : fallback;
+  };
+  const int n3 = env_size("LBDEM_BENCH_N3D", 160), n2 = env_size("LBDEM_BENCH_N2D", 2896);
+  add_lattice<lattice::D3Q19>(n3, 8);
+  add_lattice<lattice::D2Q9>(n2, 8);
+  add_lattice<lattice::D3Q27>(n3, 6);
   benchmark::RunSpecifiedBenchmarks();
   std::fprintf(stderr, "loadavg at end: %s\n", loadavg().c_str());
   benchmark::Shutdown();
