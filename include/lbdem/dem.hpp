@@ -1,6 +1,7 @@
 #pragma once
 // lbdem::dem — discrete elements: particles (SoA), materials, contact laws, walls, neighbour
 // list, velocity-Verlet integrator, guards, contact export and packing generation.
+#include "lbdem/dem/column_collapse.hpp"
 #include "lbdem/dem/contact_law.hpp"
 #include "lbdem/dem/contact_view.hpp"
 #include "lbdem/dem/domain.hpp"
@@ -13,4 +14,3 @@
 #include "lbdem/dem/time_step.hpp"
 #include "lbdem/dem/vector_ops.hpp"
 #include "lbdem/dem/wall.hpp"
-#include "lbdem/dem/column_collapse.hpp"

@@ -30,4 +30,20 @@ void parallel_for(index_t begin, index_t end, F&& f) {
 #endif
 }
 
+/// Work (cells or entries touched) below which parallel_for_work stays on one thread: on a loaded
+/// machine a fork/join can cost a scheduler time slice, far more than a few thousand cells take.
+inline constexpr index_t serial_work_threshold = 16384;
+
+/// parallel_for over [0, n) with a static schedule, serial when `work` is below the threshold.
+template <class F>
+void parallel_for_work(index_t n, index_t work, F&& f) {
+#if defined(_OPENMP)
+#pragma omp parallel for schedule(static) if (work >= serial_work_threshold)
+  for (index_t i = 0; i < n; ++i) f(i);
+#else
+  (void)work;
+  for (index_t i = 0; i < n; ++i) f(i);
+#endif
+}
+
 }  // namespace lbdem

@@ -17,7 +17,6 @@
 #include "lbdem/core/parallel.hpp"
 #include "lbdem/core/types.hpp"
 #include "lbdem/coupling/coverage.hpp"
-#include "lbdem/coupling/parallel.hpp"
 
 namespace lbdem::coupling {
 
@@ -84,8 +83,8 @@ class CoverageMap {
       begin_[static_cast<std::size_t>(p) + 1] = begin_[static_cast<std::size_t>(p)] + box;
     }
     entries_.resize(static_cast<std::size_t>(begin_.back()));
-    detail::parallel_for_work(np, begin_.back(),
-                              [&](index_t p) { fill(p, centres[static_cast<std::size_t>(p)]); });
+    parallel_for_work(np, begin_.back(),
+                      [&](index_t p) { fill(p, centres[static_cast<std::size_t>(p)]); });
     // Serial linking in particle order keeps the per-cell sums deterministic.
     next_.resize(entries_.size());
     for (index_t p = 0; p < np; ++p) {

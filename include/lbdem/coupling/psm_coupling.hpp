@@ -27,7 +27,6 @@
 #include "lbdem/core/types.hpp"
 #include "lbdem/coupling/coverage.hpp"
 #include "lbdem/coupling/coverage_map.hpp"
-#include "lbdem/coupling/parallel.hpp"
 #include "lbdem/coupling/psm.hpp"
 #include "lbdem/dem/vector_ops.hpp"
 #include "lbdem/lattice/concept.hpp"
@@ -116,7 +115,7 @@ class PsmCoupling {
     branch_.resize(ucap);
     force_.resize(ucap);
     const auto np = static_cast<index_t>(centres.size());
-    detail::parallel_for_work(np, cap, [&](index_t p) {
+    parallel_for_work(np, cap, [&](index_t p) {
       const auto sp = static_cast<std::size_t>(p);
       const index_t b = map_.entry_begin(p);
       const auto cells = map_.cells_of(p);
@@ -184,7 +183,7 @@ class PsmCoupling {
   /// Sums the per-entry forces of the last fluid step into each particle's force and torque.
   void reduce() {
     const index_t np = map_.particle_count();
-    detail::parallel_for_work(np, map_.entry_capacity(), [&](index_t p) {
+    parallel_for_work(np, map_.entry_capacity(), [&](index_t p) {
       const auto b = static_cast<std::size_t>(map_.entry_begin(p));
       const std::size_t n = map_.cells_of(p).size();
       vec F = vec::Zero();

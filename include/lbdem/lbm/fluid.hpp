@@ -34,24 +34,6 @@
 
 namespace lbdem::lbm {
 
-namespace detail {
-/// Below this many cell updates a sweep runs on one thread: fork/join and, on a loaded machine,
-/// thread contention cost more than the work.
-inline constexpr index_t parallel_threshold = 16384;
-
-/// parallel_for with a static schedule that stays serial for small work.
-template <class F>
-void parallel_for_if(index_t n, index_t work, F&& f) {
-#if defined(_OPENMP)
-#pragma omp parallel for schedule(static) if (work >= parallel_threshold)
-  for (index_t i = 0; i < n; ++i) f(i);
-#else
-  (void)work;
-  for (index_t i = 0; i < n; ++i) f(i);
-#endif
-}
-}  // namespace detail
-
 /// Density and velocity of one cell.
 template <Real T, int D>
 struct Macro {
@@ -112,7 +94,7 @@ class Fluid {
     // Background (ghosts, solids, unused slots): rest equilibrium, so that nothing is garbage.
     const index_t S = grid_.stride();
     const index_t rows = S / grid_.padded(0) + 1;
-    detail::parallel_for_if(rows, S, [&](index_t r) {
+    parallel_for_work(rows, S, [&](index_t r) {
       const index_t b = r * grid_.padded(0);
       const index_t e = std::min(b + grid_.padded(0), S);
       for (int k = 0; k < Streaming::arrays * Q; ++k)
@@ -120,7 +102,7 @@ class Fluid {
     });
     index_t rd[Q], wr[Q];
     Streaming::template offsets<L>(parity_, S, nb_.data(), rd, wr);
-    detail::parallel_for_if(static_cast<index_t>(runs_.size()), fluid_count_, [&](index_t r) {
+    parallel_for_work(static_cast<index_t>(runs_.size()), fluid_count_, [&](index_t r) {
       for (index_t c = runs_[static_cast<std::size_t>(r)].begin;
            c < runs_[static_cast<std::size_t>(r)].end; ++c) {
         const auto p = grid_.coords(c);
@@ -295,35 +277,35 @@ class Fluid {
     const auto& copies = copies_[static_cast<std::size_t>(parity_)];
     const auto& opens = opens_[static_cast<std::size_t>(parity_)];
     const auto& wp = written_prev_[static_cast<std::size_t>(parity_)];
-    detail::parallel_for_if(static_cast<index_t>(copies.size()),
-                            static_cast<index_t>(copies.size()), [&](index_t k) {
-                              const CopyEntry& e = copies[static_cast<std::size_t>(k)];
-                              f[e.dst] = f[e.src] + e.add;
-                            });
+    parallel_for_work(static_cast<index_t>(copies.size()), static_cast<index_t>(copies.size()),
+                      [&](index_t k) {
+                        const CopyEntry& e = copies[static_cast<std::size_t>(k)];
+                        f[e.dst] = f[e.src] + e.add;
+                      });
     if (opens.empty()) return;
     // Open links read only post-collision slots of fluid cells and write only slots that fluid
     // cells read from outside, so the two sets never overlap and the order does not matter.
-    detail::parallel_for_if(static_cast<index_t>(opens.size()),
-                            8 * static_cast<index_t>(opens.size()), [&](index_t k) {
-                              const OpenEntry& e = opens[static_cast<std::size_t>(k)];
-                              T post[Q];
-                              T rho = 0;
-                              T j[D] = {};
-                              for (int i = 0; i < Q; ++i) {
-                                post[i] = f[wp[static_cast<std::size_t>(i)] + e.xf];
-                                rho += post[i];
-                                for (int a = 0; a < D; ++a) j[a] += T(L::c[i][a]) * post[i];
-                              }
-                              T uf[D];
-                              for (int a = 0; a < D; ++a) uf[a] = j[a] / rho;
-                              const T usq_f = squared_speed<L, T>(uf);
-                              const T rho_g = e.pressure ? e.rho : rho;
-                              T ug[D];
-                              for (int a = 0; a < D; ++a) ug[a] = e.pressure ? uf[a] : e.u[a];
-                              const T usq_g = squared_speed<L, T>(ug);
-                              f[e.dst] = equilibrium<L, T>(e.i, rho_g, ug, usq_g) + post[e.i] -
-                                         equilibrium<L, T>(e.i, rho, uf, usq_f);
-                            });
+    parallel_for_work(static_cast<index_t>(opens.size()), 8 * static_cast<index_t>(opens.size()),
+                      [&](index_t k) {
+                        const OpenEntry& e = opens[static_cast<std::size_t>(k)];
+                        T post[Q];
+                        T rho = 0;
+                        T j[D] = {};
+                        for (int i = 0; i < Q; ++i) {
+                          post[i] = f[wp[static_cast<std::size_t>(i)] + e.xf];
+                          rho += post[i];
+                          for (int a = 0; a < D; ++a) j[a] += T(L::c[i][a]) * post[i];
+                        }
+                        T uf[D];
+                        for (int a = 0; a < D; ++a) uf[a] = j[a] / rho;
+                        const T usq_f = squared_speed<L, T>(uf);
+                        const T rho_g = e.pressure ? e.rho : rho;
+                        T ug[D];
+                        for (int a = 0; a < D; ++a) ug[a] = e.pressure ? uf[a] : e.u[a];
+                        const T usq_g = squared_speed<L, T>(ug);
+                        f[e.dst] = equilibrium<L, T>(e.i, rho_g, ug, usq_g) + post[e.i] -
+                                   equilibrium<L, T>(e.i, rho, uf, usq_f);
+                      });
   }
 
   // clang reports operators it cannot vectorize under `omp simd` (e.g. the LES wrapper's sqrt)
@@ -339,24 +321,23 @@ class Fluid {
     T* const base = data_.get();
     const Run* const runs = runs_.data();
     const T omega = collision_.omega();
-    detail::parallel_for_if(static_cast<index_t>(runs_.size()), fluid_count_,
-                            [&, omega](index_t r) {
-                              index_t ro[Q], wo[Q];
-                              for (int i = 0; i < Q; ++i) {
-                                ro[i] = rd[i];
-                                wo[i] = wr[i];
-                              }
-                              const index_t b = runs[r].begin;
-                              const index_t e = runs[r].end;
-                              if constexpr (Hook::active) {
-                                for (index_t c = b; c < e; ++c) update_cell(base, ro, wo, c, omega);
-                              } else {
+    parallel_for_work(static_cast<index_t>(runs_.size()), fluid_count_, [&, omega](index_t r) {
+      index_t ro[Q], wo[Q];
+      for (int i = 0; i < Q; ++i) {
+        ro[i] = rd[i];
+        wo[i] = wr[i];
+      }
+      const index_t b = runs[r].begin;
+      const index_t e = runs[r].end;
+      if constexpr (Hook::active) {
+        for (index_t c = b; c < e; ++c) update_cell(base, ro, wo, c, omega);
+      } else {
 // The x loop has no loop-carried dependence (each pattern writes only slots no other cell of the
 // sweep reads), which the compiler cannot prove through the shared base pointer.
 #pragma omp simd
-                                for (index_t c = b; c < e; ++c) update_cell(base, ro, wo, c, omega);
-                              }
-                            });
+        for (index_t c = b; c < e; ++c) update_cell(base, ro, wo, c, omega);
+      }
+    });
   }
 #if defined(__clang__)
 #pragma clang diagnostic pop
@@ -408,7 +389,7 @@ class Fluid {
     std::vector<T> vmax(static_cast<std::size_t>(nr), T(0));
     std::vector<index_t> where(static_cast<std::size_t>(nr), -1);
     const T umax = T(monitor_.max_speed);
-    detail::parallel_for_if(nr, fluid_count_, [&](index_t r) {
+    parallel_for_work(nr, fluid_count_, [&](index_t r) {
       const Run run = runs_[static_cast<std::size_t>(r)];
       T vm = 0;
       for (index_t c = run.begin; c < run.end; ++c) {
