@@ -155,10 +155,9 @@ struct PlaneCut {
   }
 };
 
-/// N^D sub-cell centres tested against the particle. Exact as N → ∞ (error ~ N⁻² in the volume).
-template <int N = 4>
-struct SubcellSampling {
-  static_assert(N >= 1 && N <= 64, "SubcellSampling<N>: N sub-cells per axis must be in [1, 64]");
+/// The shape of estimators that test points against the sphere itself: r² and the per-axis reach
+/// r + ½ of a cell centre whose cell can still touch the particle.
+struct SphereShaped {
   template <Real T>
   struct Shape {
     T r2;
@@ -173,6 +172,12 @@ struct SubcellSampling {
   [[nodiscard]] T reach(const Shape<T>& s) const {
     return s.reach;
   }
+};
+
+/// N^D sub-cell centres tested against the particle. Exact as N → ∞ (error ~ N⁻² in the volume).
+template <int N = 4>
+struct SubcellSampling : SphereShaped {
+  static_assert(N >= 1 && N <= 64, "SubcellSampling<N>: N sub-cells per axis must be in [1, 64]");
   template <Real T, int D>
   [[nodiscard]] T coverage(const Shape<T>& s, const Vec<T, D>& rel) const {
     int inside = 0;
@@ -205,21 +210,7 @@ struct SubcellSampling {
 
 /// MechSys's coverage: the fraction of the cell's edge length inside the particle
 /// (Galindo-Torres 2013; Ge et al. 2024 use it with one particle per cell).
-struct EdgeLength {
-  template <Real T>
-  struct Shape {
-    T r2;
-    T reach;
-  };
-
-  template <Real T, int D>
-  [[nodiscard]] Shape<T> prepare(T radius) const {
-    return {radius * radius, radius + T(0.5)};
-  }
-  template <Real T, int D>
-  [[nodiscard]] T reach(const Shape<T>& s) const {
-    return s.reach;
-  }
+struct EdgeLength : SphereShaped {
   template <Real T, int D>
   [[nodiscard]] T coverage(const Shape<T>& s, const Vec<T, D>& rel) const {
     // An edge runs along axis `a` through the two other coordinates at ±½; its inside length is
