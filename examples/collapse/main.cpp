@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/column_options.hpp"
 #include "lbdem/cg/snapshot.hpp"
 #include "lbdem/dem.hpp"
 #include "lbdem/io/cli.hpp"
@@ -334,19 +335,7 @@ int main(int argc, char** argv) {
     cli.choice("--scheme", r.scheme, {"psm", "edge"},
                "psm: plane-cut coverage, B = eps, Noble-Torczynski; edge: the paper's edge-length "
                "coverage and B(eps, tau), one particle per cell");
-    cli.option("--diameter", c.diameter, "mean grain diameter (m)");
-    cli.option("--polydispersity", c.polydispersity, "radii uniform in r (1 +- p)");
-    cli.option("--density", c.density, "grain density (kg/m^3)");
-    cli.option("--length", c.column_length, "column length L_i (m)");
-    cli.option("--aspect", c.aspect_ratio, "aspect ratio A = H_i / L_i");
-    cli.option("--tank-length", c.tank_length, "tank length (m)");
-    cli.option("--slab-width", c.slab_width, "3D slab width in diameters (periodic)");
-    cli.option("--friction", c.friction, "sliding friction during the collapse");
-    cli.option("--packing-friction", c.packing_friction,
-               "friction during deposition: 0 dense, ~1 loose");
-    cli.option("--restitution", c.restitution, "normal restitution");
-    cli.option("--overlap", c.overlap, "static overlap/d at the column base that sets k_n");
-    cli.option("--gravity", c.gravity, "gravity (m/s^2)");
+    lbdem::examples::add_column_options(cli, c);
     cli.option("--seed", seed, "random seed of the fill");
     cli.option("--t-end", r.t_end, "flow time to simulate after the gate opens (s)");
     cli.option("--csv-every", r.csv_every, "front.csv interval (s)");

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/column_options.hpp"
 #include "lbdem/dem.hpp"
 #include "lbdem/io/cli.hpp"
 #include "lbdem/io/csv.hpp"
@@ -138,22 +139,9 @@ int main(int argc, char** argv) {
     io::CommandLine cli("dry_collapse",
                         "Dry granular column collapse (2D disks or a 3D periodic slab)");
     cli.option("--dim", r.dim, "2 (disks) or 3 (spheres in a slab periodic across y)");
-    cli.option("--diameter", c.diameter, "mean grain diameter (m)");
-    cli.option("--polydispersity", c.polydispersity, "radii uniform in r (1 +- p)");
-    cli.option("--density", c.density, "grain density (kg/m^3)");
-    cli.option("--length", c.column_length, "column length L_i (m)");
-    cli.option("--aspect", c.aspect_ratio, "aspect ratio A = H_i / L_i");
-    cli.option("--tank-length", c.tank_length, "tank length (m)");
-    cli.option("--slab-width", c.slab_width, "3D slab width in diameters (periodic)");
-    cli.option("--friction", c.friction, "sliding friction during the collapse");
-    cli.option("--packing-friction", c.packing_friction,
-               "friction during deposition: 0 dense, ~1 loose");
+    lbdem::examples::add_column_options(cli, c);
     cli.option("--rolling-friction", c.rolling_friction,
                "SDS rolling friction mu_r (0: the paper's law, no rolling resistance)");
-    cli.option("--restitution", c.restitution, "normal restitution");
-    cli.option("--stiffness", c.stiffness, "Hooke k_n (N/m; 2D N/m per m); 0: from --overlap");
-    cli.option("--overlap", c.overlap, "static overlap/d at the column base that sets k_n");
-    cli.option("--gravity", c.gravity, "gravity (m/s^2)");
     cli.option("--gate-speed", c.gate_speed, "gate lift speed (m/s); 0 removes it at once");
     cli.option("--steps-per-contact", c.steps_per_contact, "time steps per contact time");
     cli.option("--seed", seed, "random seed of the fill");
