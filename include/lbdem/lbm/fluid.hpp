@@ -230,6 +230,15 @@ class Fluid {
     index_t src;
     T add;
   };
+  /// Copy entries dst + k s <- src + k s (+ add), k < len: a face's links along a row (s = 1)
+  /// or a column (s = the row pitch), one loop instead of one 24-byte entry per population.
+  struct CopyRun {
+    index_t dst;
+    index_t src;
+    index_t stride;
+    index_t len;
+    T add;
+  };
   struct OpenEntry {
     index_t dst;
     index_t xf;
@@ -267,8 +276,30 @@ class Fluid {
     Streaming::template offsets<L>(1 - p, grid_.stride(), nb_.data(), rd_prev, wr_prev);
     auto& copies = copies_[static_cast<std::size_t>(p)];
     auto& opens = opens_[static_cast<std::size_t>(p)];
+    std::vector<CopyEntry> entries;
+    entries.reserve(links.copies.size());
     for (const CopyLink& l : links.copies)
-      copies.push_back({rd[l.i] + l.x, wr_prev[l.j] + l.y, T(l.add)});
+      entries.push_back({rd[l.i] + l.x, wr_prev[l.j] + l.y, T(l.add)});
+    // Runs of entries whose destination and source advance by the same stride, with the same
+    // wall term. Every copy writes a slot no other copy reads (they read post-collision slots
+    // and write the ones the next step reads), so the order is free.
+    std::sort(entries.begin(), entries.end(),
+              [](const CopyEntry& a, const CopyEntry& b) { return a.dst < b.dst; });
+    for (std::size_t k = 0; k < entries.size();) {
+      CopyRun run{entries[k].dst, entries[k].src, 1, 1, entries[k].add};
+      std::size_t m = k + 1;
+      if (m < entries.size() && entries[m].add == run.add &&
+          entries[m].dst - run.dst == entries[m].src - run.src) {
+        run.stride = entries[m].dst - run.dst;
+        while (m < entries.size() && entries[m].add == run.add &&
+               entries[m].dst - entries[m - 1].dst == run.stride &&
+               entries[m].src - entries[m - 1].src == run.stride)
+          ++m, ++run.len;
+      }
+      copies.push_back(run);
+      k = m;
+    }
+    copy_count_[static_cast<std::size_t>(p)] = static_cast<index_t>(entries.size());
     for (const OpenLink& l : links.opens) {
       OpenEntry e{rd[l.i] + l.x, l.xf, l.i, l.pressure, T(l.rho), {}};
       for (int a = 0; a < D; ++a) e.u[a] = T(l.u[static_cast<std::size_t>(a)]);
@@ -284,10 +315,18 @@ class Fluid {
     const auto& copies = copies_[static_cast<std::size_t>(parity_)];
     const auto& opens = opens_[static_cast<std::size_t>(parity_)];
     const auto& wp = written_prev_[static_cast<std::size_t>(parity_)];
-    parallel_for_work(static_cast<index_t>(copies.size()), static_cast<index_t>(copies.size()),
-                      [&](index_t k) {
-                        const CopyEntry& e = copies[static_cast<std::size_t>(k)];
-                        f[e.dst] = f[e.src] + e.add;
+    parallel_for_work(static_cast<index_t>(copies.size()),
+                      copy_count_[static_cast<std::size_t>(parity_)], [&](index_t k) {
+                        const CopyRun& e = copies[static_cast<std::size_t>(k)];
+                        T* const d = f + e.dst;
+                        const T* const s = f + e.src;
+                        if (e.stride == 1) {
+#pragma omp simd
+                          for (index_t m = 0; m < e.len; ++m) d[m] = s[m] + e.add;
+                        } else {
+                          for (index_t m = 0; m < e.len; ++m)
+                            d[m * e.stride] = s[m * e.stride] + e.add;
+                        }
                       });
     if (opens.empty()) return;
     // Open links read only post-collision slots of fluid cells and write only slots that fluid
@@ -579,7 +618,8 @@ class Fluid {
   std::vector<Run> runs_;
   std::unique_ptr<T[], Deleter> data_;
   std::size_t size_ = 0;
-  std::array<std::vector<CopyEntry>, 2> copies_;
+  std::array<std::vector<CopyRun>, 2> copies_;
+  std::array<index_t, 2> copy_count_{};  ///< copied populations per parity
   std::array<std::vector<OpenEntry>, 2> opens_;
   std::array<std::array<index_t, Q>, 2> written_prev_{};
   int parity_ = 0;
