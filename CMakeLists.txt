@@ -17,6 +17,7 @@ option(LBDEM_BUILD_EXAMPLES "Build the example drivers" ${PROJECT_IS_TOP_LEVEL})
 option(LBDEM_BUILD_BENCHMARKS "Build the micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(LBDEM_WERROR "Treat warnings as errors on lbdem's own targets" OFF)
 option(LBDEM_NATIVE "Compile lbdem's own targets with -march=native" ${PROJECT_IS_TOP_LEVEL})
+option(LBDEM_NO_MATH_ERRNO "Compile lbdem's own targets with -fno-math-errno (lbdem::no_math_errno)" ON)
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -35,17 +36,30 @@ target_include_directories(lbdem INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(lbdem INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
 
+# --- opt-in flags for consumers --------------------------------------------------------------------
+# -fno-math-errno: with errno to set, g++ and clang keep every std::sqrt scalar, which blocks the
+# vectorization of the loops that take one (the Smagorinsky collision, the edge-length coverage);
+# without it they vectorize, with the same results (sqrt is exact in IEEE arithmetic either way).
+# The main job runs 2.6x faster with it (docs/performance.md). Link lbdem::no_math_errno to opt in.
+add_library(lbdem_no_math_errno INTERFACE)
+add_library(lbdem::no_math_errno ALIAS lbdem_no_math_errno)
+set_target_properties(lbdem_no_math_errno PROPERTIES EXPORT_NAME no_math_errno)
+target_compile_options(lbdem_no_math_errno INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-math-errno>)
+
 # --- warnings and flags for our own targets only (never forced on consumers) ---------------------
 add_library(lbdem_project_options INTERFACE)
 target_compile_options(lbdem_project_options INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>
   $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${LBDEM_WERROR}>>:-Werror>
   $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${LBDEM_NATIVE}>>:-march=native>)
+if(LBDEM_NO_MATH_ERRNO)
+  target_link_libraries(lbdem_project_options INTERFACE lbdem_no_math_errno)
+endif()
 
 # --- install + export -----------------------------------------------------------------------------
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS lbdem EXPORT lbdemTargets)
+install(TARGETS lbdem lbdem_no_math_errno EXPORT lbdemTargets)
 install(EXPORT lbdemTargets NAMESPACE lbdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lbdem)
 configure_package_config_file(cmake/lbdemConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/lbdemConfig.cmake

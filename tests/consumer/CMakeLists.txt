@@ -7,4 +7,5 @@ else()
   find_package(lbdem 0.1 REQUIRED)
 endif()
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE lbdem::lbdem)
+# lbdem::no_math_errno: the opt-in -fno-math-errno (vectorized std::sqrt), exported with lbdem.
+target_link_libraries(consumer PRIVATE lbdem::lbdem lbdem::no_math_errno)

@@ -240,20 +240,24 @@ double psm_against_scalar_reference(Collision col) {
 
 // Cells fully covered by one particle (B = 1) skip the fluid collision (CellKind::replaced): the
 // PSM blend (1 − B) Ω^fluid keeps none of it. With the scalar update (several particles per
-// cell allowed) the fluid state and the forces equal the reference's bit for bit.
+// cell allowed) the fluid state and the forces equal the reference's to round-off. (They were
+// equal bit for bit under g++ 12 -O3 until -fno-math-errno changed its code generation: the two
+// fluids are separate instantiations, and g++ contracts multiply-adds in each as it sees fit,
+// which gave 3.3e-15. The bound is 1e-13; marking the cells at ε ≥ 0.999 instead of ε ≥ 1 gives
+// 9e-7 to 2e-4.)
 TEST(PsmCoupling, FullyCoveredCellsSkipTheCollisionExactly) {
   using NT = coupling::Psm<coupling::PlaneCut, coupling::WeightTau, coupling::SolidNobleTorczynski>;
   using Sup =
       coupling::Psm<coupling::EdgeLength, coupling::WeightLinear, coupling::SolidSuperposition>;
-  EXPECT_EQ((psm_against_scalar_reference<D3Q19, lbm::MRT<D3Q19, double>, NT>(
+  EXPECT_LT((psm_against_scalar_reference<D3Q19, lbm::MRT<D3Q19, double>, NT>(
                 lbm::MRT<D3Q19, double>(0.7))),
-            0.0);
-  EXPECT_EQ((psm_against_scalar_reference<D3Q19, lbm::BGK<D3Q19, double>, Sup>(
+            1e-13);
+  EXPECT_LT((psm_against_scalar_reference<D3Q19, lbm::BGK<D3Q19, double>, Sup>(
                 lbm::BGK<D3Q19, double>(0.8))),
-            0.0);
-  EXPECT_EQ(
+            1e-13);
+  EXPECT_LT(
       (psm_against_scalar_reference<D2Q9, lbm::BGK<D2Q9, double>, NT>(lbm::BGK<D2Q9, double>(0.6))),
-      0.0);
+      1e-13);
 }
 
 // One particle per cell (the paper's scheme) updates covered cells in the fluid's vector loop
