@@ -288,14 +288,11 @@ class Fluid {
     for (std::size_t k = 0; k < entries.size();) {
       CopyRun run{entries[k].dst, entries[k].src, 1, 1, entries[k].add};
       std::size_t m = k + 1;
-      if (m < entries.size() && entries[m].add == run.add &&
-          entries[m].dst - run.dst == entries[m].src - run.src) {
-        run.stride = entries[m].dst - run.dst;
-        while (m < entries.size() && entries[m].add == run.add &&
-               entries[m].dst - entries[m - 1].dst == run.stride &&
-               entries[m].src - entries[m - 1].src == run.stride)
-          ++m, ++run.len;
-      }
+      if (m < entries.size()) run.stride = entries[m].dst - run.dst;
+      while (m < entries.size() && entries[m].add == run.add &&
+             entries[m].dst - entries[m - 1].dst == run.stride &&
+             entries[m].src - entries[m - 1].src == run.stride)
+        ++m, ++run.len;
       copies.push_back(run);
       k = m;
     }
