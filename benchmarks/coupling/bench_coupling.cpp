@@ -32,9 +32,10 @@ using T = double;
 using Col = lbm::BGK<L, T>;
 constexpr double radius = 4.0;
 
-/// Box side in cells: LBDEM_BENCH_COUPLING_N (a multiple of 8, default 48). 48³ fits in cache,
-/// where the fluid kernel is fastest and the coupling's share largest; 96³ and up are
-/// memory-bound like production scenes.
+/// Box side in cells: LBDEM_BENCH_COUPLING_N (a multiple of 8, default 48). At 48³ the
+/// populations (17 MB) stay near the cores; 96³ and up are memory-bound like production scenes,
+/// and there bounce-back's link pass costs about 3× more per link (its slots are out of cache:
+/// 1.65-1.8× the fluid step at 20 % against 1.33-1.41× at 48³, docs/performance-coupling.md).
 index_t box_side() {
   static const index_t side = [] {
     const char* e = std::getenv("LBDEM_BENCH_COUPLING_N");
