@@ -39,7 +39,7 @@ target_link_libraries(lbdem INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
 # --- opt-in flags for consumers --------------------------------------------------------------------
 # -fno-math-errno: with errno to set, g++ and clang keep every std::sqrt scalar, which blocks the
 # vectorization of the loops that take one (the Smagorinsky collision, the edge-length coverage);
-# without it they vectorize, with the same results (sqrt is exact in IEEE arithmetic either way).
+# without it they vectorize, with the same results (IEEE sqrt is correctly rounded either way).
 # The main job runs 2.4-3.1x faster with it (docs/performance.md). Link lbdem::no_math_errno to opt in.
 add_library(lbdem_no_math_errno INTERFACE)
 add_library(lbdem::no_math_errno ALIAS lbdem_no_math_errno)
