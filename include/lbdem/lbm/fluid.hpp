@@ -446,18 +446,30 @@ class Fluid {
       parallel_for_work(n, fluid_count_, row);
   }
 
-  /// The update of cells [b, e) without the hook, vectorized.
-  LBDEM_LBM_INLINE void plain_cells(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q],
-                                    index_t b, index_t e, T omega) {
+  /// The update of cells [b, e) without the hook, vectorized. Out of line and flattened, like
+  /// hooked_cell: inlined into a sweep that also holds a hooked loop (PSM's vector hook), g++ ran
+  /// out of inlining budget and called the collision's per-direction lambdas, Q calls per cell,
+  /// so the plain loop did not vectorize (the paper's PSM at 0 % solid cost 5.5x the plain step).
+#if defined(__GNUC__) || defined(__clang__)
+  __attribute__((noinline, flatten))
+#endif
+  void
+  plain_cells(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t b, index_t e,
+              T omega) {
 // The x loop has no loop-carried dependence (each pattern writes only slots no other cell of the
 // sweep reads), which the compiler cannot prove through the shared base pointer.
 #pragma omp simd
     for (index_t c = b; c < e; ++c) update_cell<false>(base, ro, wo, c, omega);
   }
 
-  /// Cells [b, e) with a vectorized hook (VectorCellHook), in one vector loop.
-  void vector_hooked_cells(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t b,
-                           index_t e, T omega) {
+  /// Cells [b, e) with a vectorized hook (VectorCellHook), in one vector loop (out of line and
+  /// flattened, as plain_cells).
+#if defined(__GNUC__) || defined(__clang__)
+  __attribute__((noinline, flatten))
+#endif
+  void
+  vector_hooked_cells(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t b, index_t e,
+                      T omega) {
 #pragma omp simd
     for (index_t c = b; c < e; ++c) update_cell<true, true, true>(base, ro, wo, c, omega);
   }
