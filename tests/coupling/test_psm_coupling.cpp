@@ -177,9 +177,10 @@ struct ScalarReferenceHook {
 
 // Runs the PSM with the scheme's own hook and with the scalar reference side by side (Guo
 // forcing, two moving particles) and returns the largest difference of populations and forces,
-// relative to their scales.
+// relative to their scales. `jump`: the particles move jump·v per step (v stays the solid
+// velocity), so that cells leave the cover with a large ε.
 template <class L, class Collision, class Scheme>
-double psm_against_scalar_reference(Collision col) {
+double psm_against_scalar_reference(Collision col, double jump = 1) {
   constexpr int D = L::D;
   using vec = Vec<double, D>;
   using ang = dem::Ang<double, D>;
@@ -221,7 +222,7 @@ double psm_against_scalar_reference(Collision col) {
     for (std::size_t p = 0; p < x.size(); ++p) {
       fscale = std::max(fscale, b.force(index_t(p)).norm());
       worst = std::max(worst, (a.force(index_t(p)) - b.force(index_t(p))).norm());
-      x[p] += v[p];
+      x[p] += jump * v[p];
     }
   }
   EXPECT_GT(replaced, 30 * (D == 3 ? 200 : 40)) << "the particles must cover cells fully";
@@ -277,6 +278,21 @@ TEST(PsmCoupling, VectorizedSingleCoverEqualsScalarUpdate) {
             1e-12);
   EXPECT_LT((psm_against_scalar_reference<D2Q9, lbm::MRT<D2Q9, double>, Paper>(
                 lbm::MRT<D2Q9, double>(0.6))),
+            1e-12);
+}
+
+// The vector loop sweeps a row's whole span from its first to its last covered cell
+// (lbm::VectorSpanHook), uncovered cells included: those must keep the fluid collision, so the
+// map must clear ε where a particle has left. Particles jumping 0.3-0.4 cells per step leave
+// cells at a large ε; with the reset dropped, the stale ε gives differences of 0.02-0.04.
+TEST(PsmCoupling, SpanSweepLeavesUncoveredCellsToTheFluid) {
+  using Paper = coupling::PaperPsm;
+  static_assert(lbm::VectorSpanHook<coupling::PsmHook<D3Q19, double, Paper>, D3Q19, double>);
+  EXPECT_LT((psm_against_scalar_reference<D3Q19, lbm::BGK<D3Q19, double>, Paper>(
+                lbm::BGK<D3Q19, double>(0.8), 40)),
+            1e-12);
+  EXPECT_LT((psm_against_scalar_reference<D2Q9, lbm::TRT<D2Q9, double>, Paper>(
+                lbm::TRT<D2Q9, double>(0.7), 40)),
             1e-12);
 }
 

@@ -79,6 +79,9 @@ struct PsmHook {
   /// One particle per cell (the paper's scheme): covered cells update in the fluid's vector
   /// loop from per-cell arrays (coverage, solid velocity; the force out), see cell().
   static constexpr bool vectorized = Scheme::single_cover;
+  /// cell() leaves uncovered cells (ε = 0) as the collision left them, so the fluid sweeps a
+  /// row's whole covered span in one vector loop (lbm::VectorSpanHook).
+  static constexpr bool spans_plain = Scheme::single_cover;
   const PsmCoupling<L, T, Scheme>* state = nullptr;
   const T* eps = nullptr;            ///< per padded cell: min(ε, 1) of the covering particle
   std::array<const T*, L::D> u_s{};  ///< per padded cell: its solid velocity
@@ -87,11 +90,17 @@ struct PsmHook {
   LBDEM_LBM_INLINE void cell(index_t c, const T (&pre)[L::Q], T (&post)[L::Q], T rho,
                              const T (&u)[L::D], T omega) const {
     const T tau = T(1) / omega;
-    const T b = Scheme::weighting::weight(eps[c], tau);
-    T us[L::D], f[L::D];
+    const T e = eps[c];
+    const bool covered = e > T(0);  // map() keeps ε = 0 in every cell no particle covers
+    const T b = Scheme::weighting::weight(e, tau);
+    T us[L::D], f[L::D], out[L::Q];
     for (int a = 0; a < L::D; ++a) us[a] = u_s[static_cast<std::size_t>(a)][c];
-    psm_single_cover<L, typename Scheme::solid>(pre, post, rho, u, tau, b, us, f);
-    for (int a = 0; a < L::D; ++a) force[static_cast<std::size_t>(a)][c] = f[a];
+    lbm::detail::unroll<L::Q>([&](auto i) { out[i] = post[i]; });
+    psm_single_cover<L, typename Scheme::solid>(pre, out, rho, u, tau, b, us, f);
+    // A select, not a branch: uncovered cells keep the collision's result without the blend's
+    // rounding, and the loop over a row's span stays one vector loop.
+    lbm::detail::unroll<L::Q>([&](auto i) { post[i] = covered ? out[i] : post[i]; });
+    for (int a = 0; a < L::D; ++a) force[static_cast<std::size_t>(a)][c] = covered ? f[a] : T(0);
   }
   /// Covered cells are hooked, the rest take the fluid's plain vectorized update.
   [[nodiscard]] const std::uint8_t* cell_kinds() const {
@@ -144,6 +153,7 @@ class PsmCoupling {
     for (index_t c : looked_up_) {
       lookup_[static_cast<std::size_t>(c)] = -1;
       kinds_[static_cast<std::size_t>(c)] = 0;
+      if constexpr (Scheme::single_cover) cell_eps_[static_cast<std::size_t>(c)] = T(0);
     }
     looked_up_.clear();
     map_.build(centres, radii);

@@ -396,6 +396,22 @@ class Fluid {
           plain_cells(base, ro, wo, b, e, omega);
           return;
         }
+        if constexpr (VectorSpanHook<Hook, L, T>) {
+          // One vector loop from the first to the last non-plain cell (the hook keeps the plain
+          // ones), plain loops on either side.
+          index_t s = b;
+          for (std::uint64_t word = 0; s + 8 <= e; s += 8) {
+            std::memcpy(&word, kind + s, 8);
+            if (word != 0) break;
+          }
+          while (s < e && kind[s] == 0) ++s;
+          index_t t = e;
+          while (t > s && kind[t - 1] == 0) --t;
+          plain_cells(base, ro, wo, b, s, omega);
+          vector_hooked_cells(base, ro, wo, s, t, omega);
+          plain_cells(base, ro, wo, t, e, omega);
+          return;
+        }
         index_t c = b;
         while (c < e) {
           index_t s = c;

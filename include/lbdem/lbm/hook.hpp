@@ -58,6 +58,16 @@ concept VectorCellHook = H::active && requires {
   h.cell(c, pre, post, rho, u, rho);
 };
 
+/// A VectorCellHook that also declares `H::spans_plain == true`: its cell() leaves a plain cell
+/// (one it does not cover) as the fluid's collision left it, selecting on its own per-cell data,
+/// and it marks no cell skipped. The fluid then sweeps each row's whole span from
+/// its first to its last non-plain cell in one vector loop: a sphere's chord through a row is a
+/// few cells, shorter than a vector, so stretches of covered cells alone ran mostly scalar.
+template <class H, class L, class T>
+concept VectorSpanHook = VectorCellHook<H, L, T> && requires {
+  H::spans_plain;
+} && bool(H::spans_plain);
+
 struct NoHook {
   static constexpr bool active = false;
 };
