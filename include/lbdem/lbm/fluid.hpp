@@ -399,12 +399,7 @@ class Fluid {
         if constexpr (VectorSpanHook<Hook, L, T>) {
           // One vector loop from the first to the last non-plain cell (the hook keeps the plain
           // ones), plain loops on either side.
-          index_t s = b;
-          for (std::uint64_t word = 0; s + 8 <= e; s += 8) {
-            std::memcpy(&word, kind + s, 8);
-            if (word != 0) break;
-          }
-          while (s < e && kind[s] == 0) ++s;
+          const index_t s = first_non_plain(kind, b, e);
           index_t t = e;
           while (t > s && kind[t - 1] == 0) --t;
           plain_cells(base, ro, wo, b, s, omega);
@@ -414,13 +409,7 @@ class Fluid {
         }
         index_t c = b;
         while (c < e) {
-          index_t s = c;
-          // Eight plain cells at a time: most rows have no or few non-plain cells.
-          for (std::uint64_t word = 0; s + 8 <= e; s += 8) {
-            std::memcpy(&word, kind + s, 8);
-            if (word != 0) break;
-          }
-          while (s < e && kind[s] == 0) ++s;
+          index_t s = first_non_plain(kind, c, e);
           plain_cells(base, ro, wo, c, s, omega);
           if constexpr (VectorCellHook<Hook, L, T>) {
             // A stretch of covered cells in one vector loop, then the cells after it that are
@@ -460,6 +449,18 @@ class Fluid {
       parallel_for_dynamic(n, fluid_count_, 64, row);
     else
       parallel_for_work(n, fluid_count_, row);
+  }
+
+  /// The first cell in [b, e) whose kind is not plain (e if none), eight kinds at a time: most
+  /// rows have no or few non-plain cells.
+  static index_t first_non_plain(const std::uint8_t* kind, index_t b, index_t e) {
+    index_t s = b;
+    for (std::uint64_t word = 0; s + 8 <= e; s += 8) {
+      std::memcpy(&word, kind + s, 8);
+      if (word != 0) break;
+    }
+    while (s < e && kind[s] == 0) ++s;
+    return s;
   }
 
   /// The update of cells [b, e) without the hook, vectorized. Out of line and flattened, like
