@@ -178,9 +178,10 @@ struct ScalarReferenceHook {
 // Runs the PSM with the scheme's own hook and with the scalar reference side by side (Guo
 // forcing, two moving particles) and returns the largest difference of populations and forces,
 // relative to their scales. `jump`: the particles move jump·v per step (v stays the solid
-// velocity), so that cells leave the cover with a large ε.
+// velocity), so that cells leave the cover with a large ε. `touching`: the second particle
+// overlaps the first by 0.3 cells, so that cells are covered by both (CellKind::listed).
 template <class L, class Collision, class Scheme>
-double psm_against_scalar_reference(Collision col, double jump = 1) {
+double psm_against_scalar_reference(Collision col, double jump = 1, bool touching = false) {
   constexpr int D = L::D;
   using vec = Vec<double, D>;
   using ang = dem::Ang<double, D>;
@@ -200,19 +201,27 @@ double psm_against_scalar_reference(Collision col, double jump = 1) {
   std::vector<double> r{4.6, 3.9};
   std::vector<vec> v{vec::Constant(0.011), vec::Constant(-0.007)};
   std::vector<ang> w{ang::Constant(0.003), ang::Constant(-0.002)};
+  if (touching) {  // both move with the first's velocity and stay in contact
+    x[1] = x[0];
+    x[1][0] += r[0] + r[1] - 0.3;
+    x[1][1] += 0.5;
+    v[1] = v[0];
+  }
   std::vector<std::uint8_t> kinds;
-  long replaced = 0;
+  long replaced = 0, listed = 0;
   double worst = 0, fscale = 0;
   for (int s = 0; s < 30; ++s) {
     a.map(x, r, v, w);
     b.map(x, r, v, w);
     const std::size_t cells = static_cast<std::size_t>(fast.grid().padded_cells());
     kinds.assign(a.cell_kinds(), a.cell_kinds() + cells);
-    for (auto& k : kinds)
+    for (auto& k : kinds) {
       if (k == static_cast<std::uint8_t>(lbm::CellKind::replaced)) {
         k = static_cast<std::uint8_t>(lbm::CellKind::hooked);
         ++replaced;
       }
+      listed += k == static_cast<std::uint8_t>(lbm::CellKind::listed);
+    }
     fast.hook() = a.hook();
     ref.hook() = {&b, &kinds};
     fast.step();
@@ -226,6 +235,12 @@ double psm_against_scalar_reference(Collision col, double jump = 1) {
     }
   }
   EXPECT_GT(replaced, 30 * (D == 3 ? 200 : 40)) << "the particles must cover cells fully";
+  if (touching && !Scheme::single_cover) {
+    EXPECT_GT(listed, 30 * (D == 3 ? 10 : 2)) << "the particles must share cells";
+  }
+  if (Scheme::single_cover) {
+    EXPECT_EQ(listed, 0) << "one particle per cell lists no cell";
+  }
   EXPECT_GT(fscale, 1e-3);
   worst /= fscale;
   for (const auto& run : fast.runs())
@@ -240,8 +255,9 @@ double psm_against_scalar_reference(Collision col, double jump = 1) {
 }
 
 // Cells fully covered by one particle (B = 1) skip the fluid collision (CellKind::replaced): the
-// PSM blend (1 − B) Ω^fluid keeps none of it. With the scalar update (several particles per
-// cell allowed) the fluid state and the forces equal the reference's to round-off. (They were
+// PSM blend (1 − B) Ω^fluid keeps none of it. With several particles per cell allowed (cells
+// one particle covers in the vector loop, shared ones in the scalar update) the fluid state and
+// the forces equal the reference's to round-off. (They were
 // equal bit for bit under g++ 12 -O3 until -fno-math-errno changed its code generation: the two
 // fluids are separate instantiations, and g++ contracts multiply-adds in each as it sees fit,
 // which gave 3.3e-15. The bound is 1e-13; marking the cells at ε ≥ 0.999 instead of ε ≥ 1 gives
@@ -293,6 +309,26 @@ TEST(PsmCoupling, SpanSweepLeavesUncoveredCellsToTheFluid) {
             1e-12);
   EXPECT_LT((psm_against_scalar_reference<D2Q9, lbm::TRT<D2Q9, double>, Paper>(
                 lbm::TRT<D2Q9, double>(0.7), 40)),
+            1e-12);
+}
+
+// With several particles per cell (Noble-Torczynski), cells one particle covers take the vector
+// loop and cells two particles share (CellKind::listed) the scalar update within the same span.
+// Two touching spheres (disks): the fluid and the forces agree with the scalar update
+// everywhere to round-off. Forcing a listed cell through the vector path instead keeps only one
+// of its particles and differs by far more.
+TEST(PsmCoupling, SharedCellsTakeTheScalarUpdateInsideAVectorSpan) {
+  using NT = coupling::Psm<coupling::PlaneCut, coupling::WeightTau, coupling::SolidNobleTorczynski>;
+  using Sup =
+      coupling::Psm<coupling::EdgeLength, coupling::WeightLinear, coupling::SolidSuperposition>;
+  EXPECT_LT((psm_against_scalar_reference<D3Q19, lbm::BGK<D3Q19, double>, NT>(
+                lbm::BGK<D3Q19, double>(0.8), 1, true)),
+            1e-12);
+  EXPECT_LT((psm_against_scalar_reference<D3Q19, lbm::MRT<D3Q19, double>, Sup>(
+                lbm::MRT<D3Q19, double>(0.7), 1, true)),
+            1e-12);
+  EXPECT_LT((psm_against_scalar_reference<D2Q9, lbm::TRT<D2Q9, double>, NT>(
+                lbm::TRT<D2Q9, double>(0.6), 1, true)),
             1e-12);
 }
 

@@ -13,11 +13,12 @@
 // particle centre, the unwrapped image the coverage map evaluated).
 // hook (per fluid cell, inside the parallel sweep): B_n = W(ε_n, τ) for every covering entry,
 // scaled so that Σ B ≤ 1; psm_cell(); each entry's force into its own slot (an entry belongs to
-// one cell, so no two threads write the same slot). With one particle per cell (single_cover)
-// the map also writes per padded cell min(ε, 1) and the solid velocity, and the fluid's vector
-// loop updates covered cells from those (PsmHook::cell, psm_single_cover), each cell's force into
-// a per-cell array.
-// reduce(): (single cover: each covered cell's force to its entry, then) F_p = Σ_entries F_k,
+// one cell, so no two threads write the same slot). Cells one particle covers (all covered cells
+// with single_cover) take the fluid's vector loop instead: the map writes per padded cell
+// min(ε, 1) and the solid velocity, PsmHook::cell updates from those (psm_single_cover) and
+// writes each cell's force into a per-cell array. Cells several particles cover are
+// lbm::CellKind::listed and take the scalar update above.
+// reduce(): (each vector cell's force to its entry, then) F_p = Σ_entries F_k,
 // T_p = Σ r_k × F_k, per particle in parallel.
 // Lattice units throughout (Δx = Δt = 1; cell centres at integer coordinates).
 #include <algorithm>
@@ -76,12 +77,13 @@ concept PsmScheme = requires {
 template <lattice::Lattice L, Real T, class Scheme>
 struct PsmHook {
   static constexpr bool active = true;
-  /// One particle per cell (the paper's scheme): covered cells update in the fluid's vector
-  /// loop from per-cell arrays (coverage, solid velocity; the force out), see cell().
-  static constexpr bool vectorized = Scheme::single_cover;
+  /// Cells one particle covers update in the fluid's vector loop from per-cell arrays
+  /// (coverage, solid velocity; the force out), see cell(); cells several cover (not with
+  /// single_cover) are CellKind::listed and take operator().
+  static constexpr bool vectorized = true;
   /// cell() leaves uncovered cells (ε = 0) as the collision left them, so the fluid sweeps a
   /// row's whole covered span in one vector loop (lbm::VectorSpanHook).
-  static constexpr bool spans_plain = Scheme::single_cover;
+  static constexpr bool spans_plain = true;
   const PsmCoupling<L, T, Scheme>* state = nullptr;
   const T* eps = nullptr;            ///< per padded cell: min(ε, 1) of the covering particle
   std::array<const T*, L::D> u_s{};  ///< per padded cell: its solid velocity
@@ -134,12 +136,10 @@ class PsmCoupling {
       : grid_(grid), map_(cell_grid(grid, periodic)), periodic_(periodic) {
     lookup_.assign(static_cast<std::size_t>(grid.padded_cells()), -1);
     kinds_.assign(static_cast<std::size_t>(grid.padded_cells()), 0);
-    if constexpr (Scheme::single_cover) {
-      cell_eps_.assign(static_cast<std::size_t>(grid.padded_cells()), T(0));
-      for (int a = 0; a < D; ++a) {
-        cell_us_[static_cast<std::size_t>(a)].assign(cell_eps_.size(), T(0));
-        cell_force_[static_cast<std::size_t>(a)].assign(cell_eps_.size(), T(0));
-      }
+    cell_eps_.assign(static_cast<std::size_t>(grid.padded_cells()), T(0));
+    for (int a = 0; a < D; ++a) {
+      cell_us_[static_cast<std::size_t>(a)].assign(cell_eps_.size(), T(0));
+      cell_force_[static_cast<std::size_t>(a)].assign(cell_eps_.size(), T(0));
     }
   }
 
@@ -153,7 +153,7 @@ class PsmCoupling {
     for (index_t c : looked_up_) {
       lookup_[static_cast<std::size_t>(c)] = -1;
       kinds_[static_cast<std::size_t>(c)] = 0;
-      if constexpr (Scheme::single_cover) cell_eps_[static_cast<std::size_t>(c)] = T(0);
+      cell_eps_[static_cast<std::size_t>(c)] = T(0);
     }
     looked_up_.clear();
     map_.build(centres, radii);
@@ -178,7 +178,7 @@ class PsmCoupling {
     const auto nc = static_cast<index_t>(covered.size());
     looked_up_.resize(covered.size());
     covers_.resize(covered.size());
-    if constexpr (Scheme::single_cover) best_.resize(covered.size());
+    best_.resize(covered.size());
     parallel_for_work(nc, nc, [&](index_t k) {
       const index_t c = covered[static_cast<std::size_t>(k)];
       const auto x = interior_coords(c);
@@ -189,13 +189,15 @@ class PsmCoupling {
         ++n;
         full = full || map_.entry(e).eps >= T(1);
       }
+      const bool vector_cell = Scheme::single_cover || n == 1;
       if constexpr (!Scheme::single_cover) full = full && n == 1;
       covers_[static_cast<std::size_t>(k)] = static_cast<std::uint16_t>(std::min(n, 65535));
       lookup_[static_cast<std::size_t>(pc)] = map_.first_entry(c);
-      const auto kind = full && full_at_one<typename Scheme::weighting> ? lbm::CellKind::replaced
-                                                                        : lbm::CellKind::hooked;
+      const auto kind = !vector_cell                                      ? lbm::CellKind::listed
+                        : full && full_at_one<typename Scheme::weighting> ? lbm::CellKind::replaced
+                                                                          : lbm::CellKind::hooked;
       kinds_[static_cast<std::size_t>(pc)] = static_cast<std::uint8_t>(kind);
-      if constexpr (Scheme::single_cover) {  // the per-cell arrays of the vector update
+      if (vector_cell) {  // the per-cell arrays of the vector update
         const index_t best = best_entry(map_.first_entry(c));
         const auto spc = static_cast<std::size_t>(pc);
         best_[static_cast<std::size_t>(k)] = best;
@@ -204,6 +206,8 @@ class PsmCoupling {
           cell_us_[static_cast<std::size_t>(a)][spc] = us_[static_cast<std::size_t>(best)][a];
           cell_force_[static_cast<std::size_t>(a)][spc] = T(0);  // stays 0 off the fluid
         }
+      } else {
+        best_[static_cast<std::size_t>(k)] = -1;  // apply() writes its entries' forces
       }
       looked_up_[static_cast<std::size_t>(k)] = pc;
     });
@@ -224,17 +228,16 @@ class PsmCoupling {
   [[nodiscard]] PsmHook<L, T, Scheme> hook() const {
     PsmHook<L, T, Scheme> h;
     h.state = this;
-    if constexpr (Scheme::single_cover) {
-      h.eps = cell_eps_.data();
-      for (std::size_t a = 0; a < std::size_t(D); ++a) {
-        h.u_s[a] = cell_us_[a].data();
-        h.force[a] = cell_force_[a].data();
-      }
+    h.eps = cell_eps_.data();
+    for (std::size_t a = 0; a < std::size_t(D); ++a) {
+      h.u_s[a] = cell_us_[a].data();
+      h.force[a] = cell_force_[a].data();
     }
     return h;
   }
-  /// One byte per padded fluid cell: lbm::CellKind::hooked where a particle covers it,
-  /// CellKind::replaced where one particle covers it fully (weight 1: no fluid collision).
+  /// One byte per padded fluid cell: lbm::CellKind::hooked where one particle covers it,
+  /// CellKind::replaced where one particle covers it fully (weight 1), CellKind::listed where
+  /// several do (not with single_cover).
   [[nodiscard]] const std::uint8_t* cell_kinds() const { return kinds_.data(); }
 
   /// The PSM update of one cell; called by the fluid's sweep (concurrently for distinct cells).
@@ -248,7 +251,7 @@ class PsmCoupling {
     vec f[max_covers];
     psm_cell<L, typename Scheme::solid>(ctx.f_pre, ctx.f_post, ctx.rho, ctx.u, tau, covers, n, f);
     for (int m = 0; m < n; ++m) force_[static_cast<std::size_t>(ids[m])] = f[m];
-    if constexpr (Scheme::single_cover)  // where reduce() reads it
+    if (n == 1)  // where reduce() reads it for a vector cell
       for (int a = 0; a < D; ++a)
         cell_force_[static_cast<std::size_t>(a)][static_cast<std::size_t>(ctx.cell)] = f[0][a];
   }
@@ -267,13 +270,15 @@ class PsmCoupling {
 
   /// Sums the per-entry forces of the last fluid step into each particle's force and torque.
   void reduce() {
-    if constexpr (Scheme::single_cover)  // each covered cell's force to its particle's entry
-      parallel_for_work(
-          static_cast<index_t>(best_.size()), static_cast<index_t>(best_.size()), [&](index_t k) {
-            const auto pc = static_cast<std::size_t>(looked_up_[static_cast<std::size_t>(k)]);
-            vec& f = force_[static_cast<std::size_t>(best_[static_cast<std::size_t>(k)])];
-            for (int a = 0; a < D; ++a) f[a] = cell_force_[static_cast<std::size_t>(a)][pc];
-          });
+    // each vector cell's force to its particle's entry (listed cells wrote theirs in apply())
+    parallel_for_work(
+        static_cast<index_t>(best_.size()), static_cast<index_t>(best_.size()), [&](index_t k) {
+          const index_t best = best_[static_cast<std::size_t>(k)];
+          if (best < 0) return;
+          const auto pc = static_cast<std::size_t>(looked_up_[static_cast<std::size_t>(k)]);
+          vec& f = force_[static_cast<std::size_t>(best)];
+          for (int a = 0; a < D; ++a) f[a] = cell_force_[static_cast<std::size_t>(a)][pc];
+        });
     const index_t np = map_.particle_count();
     parallel_for_work(np, map_.entry_capacity(), [&](index_t p) {
       const auto b = static_cast<std::size_t>(map_.entry_begin(p));
@@ -350,12 +355,13 @@ class PsmCoupling {
   std::vector<std::uint16_t> covers_;  ///< per covered cell: how many particles cover it
   std::vector<vec> us_, forces_;
   mutable std::vector<vec> force_;  // written by apply() from the sweep, one slot per entry
-  // Single cover: per padded cell, the covering particle's min(ε, 1), solid velocity and the
-  // cell's force (written by the vector update or apply()); per covered cell, its entry.
+  // Vector cells (one covering particle, or the best with single_cover): per padded cell, its
+  // min(ε, 1), solid velocity and the cell's force (written by the vector update or apply()); per
+  // covered cell, its entry.
   std::vector<T> cell_eps_;
   std::array<std::vector<T>, D> cell_us_;
   mutable std::array<std::vector<T>, D> cell_force_;
-  std::vector<index_t> best_;
+  std::vector<index_t> best_;  ///< per covered cell: its vector entry, −1 for a listed cell
   std::vector<ang> torques_;
 };
 

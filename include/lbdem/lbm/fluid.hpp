@@ -403,7 +403,13 @@ class Fluid {
           index_t t = e;
           while (t > s && kind[t - 1] == 0) --t;
           plain_cells(base, ro, wo, b, s, omega);
-          vector_hooked_cells(base, ro, wo, s, t, omega);
+          for (index_t c = s; c < t;) {  // listed cells (rare: particles in contact) cut the span
+            index_t m = c;
+            while (m < t && kind[m] != static_cast<std::uint8_t>(CellKind::listed)) ++m;
+            vector_hooked_cells(base, ro, wo, c, m, omega);
+            if (m < t) hooked_cell<true>(base, ro, wo, m++, omega);
+            c = m;
+          }
           plain_cells(base, ro, wo, t, e, omega);
           return;
         }
@@ -422,13 +428,16 @@ class Fluid {
             index_t t = s;
             while (t < e && covered(t)) ++t;
             vector_hooked_cells(base, ro, wo, s, t, omega);
-            while (t < e && kind[t] != 0 && !covered(t)) ++t;
+            for (; t < e && kind[t] != 0 && !covered(t); ++t)
+              if (kind[t] == static_cast<std::uint8_t>(CellKind::listed))
+                hooked_cell<true>(base, ro, wo, t, omega);
             c = t;
             continue;
           }
           for (; s < e && kind[s] != 0; ++s)
             if constexpr (Hook::active) {
-              if (kind[s] == static_cast<std::uint8_t>(CellKind::hooked))
+              if (kind[s] == static_cast<std::uint8_t>(CellKind::hooked) ||
+                  kind[s] == static_cast<std::uint8_t>(CellKind::listed))
                 hooked_cell<true>(base, ro, wo, s, omega);
               else if (kind[s] == static_cast<std::uint8_t>(CellKind::replaced))
                 hooked_cell<false>(base, ro, wo, s, omega);

@@ -16,7 +16,9 @@
 // bounce-back hook lets the fluid sweep them as scratch). CellKind::replaced cells are hooked cells
 // whose fluid collision the hook discards (a partially saturated cell fully covered by one
 // particle, weight B = 1): the fluid skips the collision and hands the hook f_post = f_pre, which
-// is what the hook's (1 − B)-weighted blend of the collision would leave. A hook without
+// is what the hook's (1 − B)-weighted blend of the collision would leave. CellKind::listed cells
+// are hooked cells that always take the scalar update with operator(), also from a hook that
+// vectorizes the others (a partially saturated cell several particles cover). A hook without
 // cell_kinds() is called for every cell.
 #include <concepts>
 #include <cstdint>
@@ -37,7 +39,7 @@ struct CellContext {
   T omega;         ///< shear relaxation rate used for this cell
 };
 
-enum class CellKind : std::uint8_t { plain = 0, hooked = 1, skipped = 2, replaced = 3 };
+enum class CellKind : std::uint8_t { plain = 0, hooked = 1, skipped = 2, replaced = 3, listed = 4 };
 
 /// Whether hook H classifies cells (see above).
 template <class H>
@@ -60,9 +62,10 @@ concept VectorCellHook = H::active && requires {
 
 /// A VectorCellHook that also declares `H::spans_plain == true`: its cell() leaves a plain cell
 /// (one it does not cover) as the fluid's collision left it, selecting on its own per-cell data,
-/// and it marks no cell skipped. The fluid then sweeps each row's whole span from
-/// its first to its last non-plain cell in one vector loop: a sphere's chord through a row is a
-/// few cells, shorter than a vector, so stretches of covered cells alone ran mostly scalar.
+/// and it marks no cell skipped. Listed cells in a span take the scalar update in between. The
+/// fluid then sweeps each row's whole span from its first to its last non-plain cell in one vector
+/// loop: a sphere's chord through a row is a few cells, shorter than a vector, so stretches of
+/// covered cells alone ran mostly scalar.
 template <class H, class L, class T>
 concept VectorSpanHook = VectorCellHook<H, L, T> && requires {
   H::spans_plain;
