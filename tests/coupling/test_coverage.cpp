@@ -39,37 +39,50 @@ TEST(EdgeLength, MatchesTheEdgeChordsOfACentredSphere) {
   EXPECT_NEAR(gamma(0.75), 0.5, 1e-14);  // r² = 0.5625: chords of half-length 0.25
 }
 
-// EdgeLength::coverage_row (the map's path: shared planes, chords along x computed once per row)
-// gives coverage()'s value in every cell of a row, to rounding: random centres and radii from
-// 0.3 to 20 cells, rows through, beside and outside the particle, 2D and 3D. A row plane
-// shifted by one cell, or a wrong chord distance, is off by > 1e-3.
-template <int D>
+// coverage_row (the map's path) gives coverage()'s value in every cell of a row, to rounding:
+// random centres and radii from 0.3 to 20 cells, rows through, beside and outside the particle,
+// 2D and 3D. EdgeLength shares planes and computes chords along x once per row; a row plane
+// shifted by one cell, or a wrong chord distance, is off by > 1e-3. PlaneCut evaluates the
+// vertex formula in a vector loop; every fourth row lies on the centre's axis (a normal
+// component exactly 0), where coverage() drops the component and the row must redo the cell
+// (without the redo: off by > 0.1 or not finite).
+template <class E, int D>
 double row_against_cells() {
-  const EdgeLength e;
+  const E e;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0, 1);
   double worst = 0;
   double planes[64], eps[64];
   for (int t = 0; t < 400; ++t) {
     const double r = 0.3 + 20 * u(rng) * u(rng);
-    const auto s = e.prepare<double, D>(r);
+    const auto s = e.template prepare<double, D>(r);
     Vec<double, D> rel;
     rel[0] = -std::ceil(r) - 1 - u(rng);
     for (int a = 1; a < D; ++a) rel[a] = (r + 1) * (2 * u(rng) - 1);
+    if (t % 4 == 0) rel[D - 1] = 0;              // the row through the centre's axis
+    if (t % 8 == 0) rel[0] = -std::ceil(r) - 1;  // and a cell centre on the perpendicular plane
     const auto n = static_cast<lbdem::index_t>(2 * std::ceil(r) + 3);
-    e.coverage_row<double, D>(s, rel, n, planes, eps);
+    e.template coverage_row<double, D>(s, rel, n, planes, eps);
     for (lbdem::index_t j = 0; j < n; ++j) {
       Vec<double, D> c = rel;
       c[0] = rel[0] + double(j);
-      worst = std::max(worst, std::abs(eps[j] - e.coverage<double, D>(s, c)));
+      const double d = std::abs(eps[j] - e.template coverage<double, D>(s, c));
+      worst = std::max(worst, std::isfinite(d) ? d : 1e300);
     }
   }
   return worst;
 }
 
 TEST(EdgeLength, RowCoverageEqualsCellCoverage) {
-  EXPECT_LT(row_against_cells<2>(), 1e-14);
-  EXPECT_LT(row_against_cells<3>(), 1e-14);
+  EXPECT_LT((row_against_cells<EdgeLength, 2>()), 1e-14);
+  EXPECT_LT((row_against_cells<EdgeLength, 3>()), 1e-14);
+}
+
+// The vertex formula cancels as 1/min(m) (coverage()'s comment), so the vector loop's different
+// multiply-add contraction shows near a nearly aligned normal: 4e-15 (2D) and 3e-14 (3D) here.
+TEST(PlaneCut, RowCoverageEqualsCellCoverage) {
+  EXPECT_LT((row_against_cells<PlaneCut, 2>()), 1e-12);
+  EXPECT_LT((row_against_cells<PlaneCut, 3>()), 1e-12);
 }
 
 template <class E, int D>

@@ -126,11 +126,68 @@ struct PlaneCut {
     return T(unit_cube_fraction<D>(m, alpha));
   }
 
+  /// ε of the n cells rel + (j, 0[, 0]), j < n, in one vector loop: coverage() without its
+  /// branches (the early outs become selects, the sort a min/max network, the vertex sum the
+  /// unrolled full_rank_fraction). Cells whose normal has a component below full_rank_fraction's
+  /// limit, rare, are redone by coverage(); so are small particles. The same ε to round-off
+  /// (multiply-adds contract differently in the vector loop).
+#if defined(__clang__)  // clang may report the simd loop below as a failed request
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wpass-failed"
+#endif
+  template <Real T, int D>
+  void coverage_row(const Shape<T>& s, const Vec<T, D>& rel, index_t n, T* redo, T* eps) const {
+    const auto scalar = [&](index_t j) {
+      Vec<T, D> r = rel;
+      r[0] += T(j);
+      return coverage<T, D>(s, r);
+    };
+    if (s.small) {
+      for (index_t j = 0; j < n; ++j) eps[j] = scalar(j);
+      return;
+    }
+    double perp2 = 0, a1 = 0, a2 = 0;
+    for (int a = 1; a < D; ++a) perp2 += double(rel[a]) * double(rel[a]);
+    a1 = std::abs(double(rel[1]));
+    if constexpr (D == 3) a2 = std::abs(double(rel[2]));
+    const double re = double(s.re), reach = double(s.reach), inner = double(s.inner);
+    const double x0 = double(rel[0]);
+#pragma omp simd
+    for (index_t j = 0; j < n; ++j) {
+      const double x = x0 + double(j);
+      const double dist = std::sqrt(x * x + perp2);
+      const double inv = 1.0 / std::max(dist, 1e-300);
+      double m0 = std::abs(x) * inv, m1 = a1 * inv, m2 = a2 * inv;
+      const double msum = m0 + m1 + (D == 3 ? m2 : 0.0);
+      const double alpha = (re - dist) + 0.5 * msum;
+      double lo, mid, hi;  // ascending
+      if constexpr (D == 2) {
+        lo = std::min(m0, m1), mid = std::max(m0, m1), hi = 0;
+      } else {
+        const double a = std::min(m0, m1), b = std::max(m0, m1);
+        lo = std::min(a, m2);
+        const double c = std::max(a, m2);
+        mid = std::min(b, c), hi = std::max(b, c);
+      }
+      const double ms[3] = {lo, mid, hi};
+      const double cut = full_rank_fraction<D>(ms, alpha);
+      const double e = dist >= reach ? 0.0 : dist <= inner ? 1.0 : cut;
+      eps[j] = T(e);
+      redo[j] = (lo < 1e-4 && dist < reach && dist > inner) ? T(1) : T(0);
+    }
+    for (index_t j = 0; j < n; ++j)
+      if (redo[j] != T(0)) eps[j] = scalar(j);
+  }
+#if defined(__clang__)
+#pragma clang diagnostic pop
+#endif
+
   /// Volume of {x ∈ [0,1]^D : m·x ≤ α} for m_i ≥ 0, |m|₂ = 1.
   template <int D>
   static double unit_cube_fraction(double m[3], double alpha) {
     std::sort(m, m + D);  // ascending: drop the near-zero components from the front
     const double tiny = 1e-4;
+    if (m[0] >= tiny) return full_rank_fraction<D>(m, alpha);
     int first = 0;
     while (first < D - 1 && m[first] < tiny) ++first;
     const int dim = D - first;
@@ -152,6 +209,37 @@ struct PlaneCut {
     double denom = 1;
     for (int i = 0; i < dim; ++i) denom *= mm[i] * double(i + 1);  // dim! · Π m_i
     return std::clamp(total / denom, 0.0, 1.0);
+  }
+
+  /// unit_cube_fraction() with no component dropped, unrolled over the 2^D vertices: the same
+  /// operations in the same order without the loops' branches. Equal to rounding only, since g++
+  /// contracts the unrolled sum into multiply-adds (up to 9e-12 where the formula cancels).
+  template <int D>
+  static double full_rank_fraction(const double* m, double alpha) {
+    const auto cube = [](double t) { return t * t * t; };
+    const auto pos = [](double x) { return std::max(0.0, x); };
+    if constexpr (D == 2) {
+      double total = 0;
+      total += pos(alpha) * pos(alpha);
+      total += -(pos(alpha - (0 + m[0])) * pos(alpha - (0 + m[0])));
+      total += -(pos(alpha - (0 + m[1])) * pos(alpha - (0 + m[1])));
+      total += pos(alpha - ((0 + m[0]) + m[1])) * pos(alpha - ((0 + m[0]) + m[1]));
+      const double denom = (1 * (m[0] * 1.0)) * (m[1] * 2.0);
+      return std::clamp(total / denom, 0.0, 1.0);
+    } else {
+      const double m01 = (0 + m[0]) + m[1], m02 = (0 + m[0]) + m[2], m12 = (0 + m[1]) + m[2];
+      double total = 0;
+      total += cube(pos(alpha));
+      total += -cube(pos(alpha - (0 + m[0])));
+      total += -cube(pos(alpha - (0 + m[1])));
+      total += cube(pos(alpha - m01));
+      total += -cube(pos(alpha - (0 + m[2])));
+      total += cube(pos(alpha - m02));
+      total += cube(pos(alpha - m12));
+      total += -cube(pos(alpha - (m01 + m[2])));
+      const double denom = ((1 * (m[0] * 1.0)) * (m[1] * 2.0)) * (m[2] * 3.0);
+      return std::clamp(total / denom, 0.0, 1.0);
+    }
   }
 };
 
