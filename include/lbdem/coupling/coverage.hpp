@@ -146,10 +146,9 @@ struct PlaneCut {
       for (index_t j = 0; j < n; ++j) eps[j] = scalar(j);
       return;
     }
-    double perp2 = 0, a1 = 0, a2 = 0;
+    double perp2 = 0;
     for (int a = 1; a < D; ++a) perp2 += double(rel[a]) * double(rel[a]);
-    a1 = std::abs(double(rel[1]));
-    if constexpr (D == 3) a2 = std::abs(double(rel[2]));
+    const double a1 = std::abs(double(rel[1])), a2 = D == 3 ? std::abs(double(rel[D - 1])) : 0.0;
     const double re = double(s.re), reach = double(s.reach), inner = double(s.inner);
     const double x0 = double(rel[0]);
 #pragma omp simd
@@ -157,7 +156,7 @@ struct PlaneCut {
       const double x = x0 + double(j);
       const double dist = std::sqrt(x * x + perp2);
       const double inv = 1.0 / std::max(dist, 1e-300);
-      double m0 = std::abs(x) * inv, m1 = a1 * inv, m2 = a2 * inv;
+      const double m0 = std::abs(x) * inv, m1 = a1 * inv, m2 = a2 * inv;
       const double msum = m0 + m1 + (D == 3 ? m2 : 0.0);
       const double alpha = (re - dist) + 0.5 * msum;
       double lo, mid, hi;  // ascending
@@ -211,34 +210,25 @@ struct PlaneCut {
     return std::clamp(total / denom, 0.0, 1.0);
   }
 
-  /// unit_cube_fraction() with no component dropped, unrolled over the 2^D vertices: the same
-  /// operations in the same order without the loops' branches. Equal to rounding only, since g++
-  /// contracts the unrolled sum into multiply-adds (up to 9e-12 where the formula cancels).
+  /// unit_cube_fraction() with no component dropped, unrolled over the 2^D vertices in the same
+  /// order, without the loops' branches. Equal to rounding only, since g++ contracts the unrolled
+  /// sum into multiply-adds (up to 9e-12 where the formula cancels).
   template <int D>
   static double full_rank_fraction(const double* m, double alpha) {
     const auto cube = [](double t) { return t * t * t; };
     const auto pos = [](double x) { return std::max(0.0, x); };
     if constexpr (D == 2) {
-      double total = 0;
-      total += pos(alpha) * pos(alpha);
-      total += -(pos(alpha - (0 + m[0])) * pos(alpha - (0 + m[0])));
-      total += -(pos(alpha - (0 + m[1])) * pos(alpha - (0 + m[1])));
-      total += pos(alpha - ((0 + m[0]) + m[1])) * pos(alpha - ((0 + m[0]) + m[1]));
-      const double denom = (1 * (m[0] * 1.0)) * (m[1] * 2.0);
-      return std::clamp(total / denom, 0.0, 1.0);
+      const auto square = [](double t) { return t * t; };
+      const double total = square(pos(alpha)) - square(pos(alpha - m[0])) -
+                           square(pos(alpha - m[1])) + square(pos(alpha - (m[0] + m[1])));
+      return std::clamp(total / (m[0] * (m[1] * 2.0)), 0.0, 1.0);
     } else {
-      const double m01 = (0 + m[0]) + m[1], m02 = (0 + m[0]) + m[2], m12 = (0 + m[1]) + m[2];
-      double total = 0;
-      total += cube(pos(alpha));
-      total += -cube(pos(alpha - (0 + m[0])));
-      total += -cube(pos(alpha - (0 + m[1])));
-      total += cube(pos(alpha - m01));
-      total += -cube(pos(alpha - (0 + m[2])));
-      total += cube(pos(alpha - m02));
-      total += cube(pos(alpha - m12));
-      total += -cube(pos(alpha - (m01 + m[2])));
-      const double denom = ((1 * (m[0] * 1.0)) * (m[1] * 2.0)) * (m[2] * 3.0);
-      return std::clamp(total / denom, 0.0, 1.0);
+      const double m01 = m[0] + m[1];
+      const double total = cube(pos(alpha)) - cube(pos(alpha - m[0])) - cube(pos(alpha - m[1])) +
+                           cube(pos(alpha - m01)) - cube(pos(alpha - m[2])) +
+                           cube(pos(alpha - (m[0] + m[2]))) + cube(pos(alpha - (m[1] + m[2]))) -
+                           cube(pos(alpha - (m01 + m[2])));
+      return std::clamp(total / ((m[0] * (m[1] * 2.0)) * (m[2] * 3.0)), 0.0, 1.0);
     }
   }
 };

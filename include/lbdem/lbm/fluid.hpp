@@ -476,12 +476,9 @@ class Fluid {
   /// hooked_cell: inlined into a sweep that also holds a hooked loop (PSM's vector hook), g++ ran
   /// out of inlining budget and called the collision's per-direction lambdas, Q calls per cell,
   /// so the plain loop did not vectorize (the paper's PSM at 0 % solid cost 5.5x the plain step).
-#if defined(__GNUC__) || defined(__clang__)
-  __attribute__((noinline, flatten))
-#endif
-  void
-  plain_cells(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t b, index_t e,
-              T omega) {
+  LBDEM_LBM_FLATTEN
+  void plain_cells(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t b, index_t e,
+                   T omega) {
 // The x loop has no loop-carried dependence (each pattern writes only slots no other cell of the
 // sweep reads), which the compiler cannot prove through the shared base pointer.
 #pragma omp simd
@@ -490,12 +487,9 @@ class Fluid {
 
   /// Cells [b, e) with a vectorized hook (VectorCellHook), in one vector loop (out of line and
   /// flattened, as plain_cells).
-#if defined(__GNUC__) || defined(__clang__)
-  __attribute__((noinline, flatten))
-#endif
-  void
-  vector_hooked_cells(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t b, index_t e,
-                      T omega) {
+  LBDEM_LBM_FLATTEN
+  void vector_hooked_cells(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t b,
+                           index_t e, T omega) {
 #pragma omp simd
     for (index_t c = b; c < e; ++c) update_cell<true, true, true>(base, ro, wo, c, omega);
   }
@@ -510,11 +504,8 @@ class Fluid {
   /// calls: without it g++ left the collision's and the coupling's per-direction lambdas as Q
   /// separate calls per cell, which made a PSM step twice as slow (docs/performance-coupling.md).
   template <bool Collide>
-#if defined(__GNUC__) || defined(__clang__)
-  __attribute__((noinline, flatten))
-#endif
-  void
-  hooked_cell(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q], index_t c, T omega) {
+  LBDEM_LBM_FLATTEN void hooked_cell(T* base, const index_t (&ro)[Q], const index_t (&wo)[Q],
+                                     index_t c, T omega) {
     update_cell<true, Collide>(base, ro, wo, c, omega);
   }
 

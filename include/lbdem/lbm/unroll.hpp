@@ -13,6 +13,14 @@
 #define LBDEM_LBM_INLINE inline
 #endif
 
+/// Keeps a per-stretch loop out of line and inlines everything it calls: the sweep's loops over
+/// cells, so that each sees the whole cell update whatever else the sweep inlines (g++'s budget).
+#if defined(__GNUC__) || defined(__clang__)
+#define LBDEM_LBM_FLATTEN __attribute__((noinline, flatten))
+#else
+#define LBDEM_LBM_FLATTEN
+#endif
+
 namespace lbdem::lbm::detail {
 
 template <class F, int... I>
