@@ -298,12 +298,12 @@ TEST(PsmCoupling, VectorizedSingleCoverEqualsScalarUpdate) {
 }
 
 // The vector loop sweeps a row's whole span from its first to its last covered cell
-// (lbm::VectorSpanHook), uncovered cells included: those must keep the fluid collision, so the
+// (lbm::VectorCellHook), uncovered cells included: those must keep the fluid collision, so the
 // map must clear ε where a particle has left. Particles jumping 0.3-0.4 cells per step leave
 // cells at a large ε; with the reset dropped, the stale ε gives differences of 0.02-0.04.
 TEST(PsmCoupling, SpanSweepLeavesUncoveredCellsToTheFluid) {
   using Paper = coupling::PaperPsm;
-  static_assert(lbm::VectorSpanHook<coupling::PsmHook<D3Q19, double, Paper>, D3Q19, double>);
+  static_assert(lbm::VectorCellHook<coupling::PsmHook<D3Q19, double, Paper>, D3Q19, double>);
   EXPECT_LT((psm_against_scalar_reference<D3Q19, lbm::BGK<D3Q19, double>, Paper>(
                 lbm::BGK<D3Q19, double>(0.8), 40)),
             1e-12);

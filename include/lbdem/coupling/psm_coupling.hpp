@@ -78,12 +78,10 @@ template <lattice::Lattice L, Real T, class Scheme>
 struct PsmHook {
   static constexpr bool active = true;
   /// Cells one particle covers update in the fluid's vector loop from per-cell arrays
-  /// (coverage, solid velocity; the force out), see cell(); cells several cover (not with
-  /// single_cover) are CellKind::listed and take operator().
+  /// (coverage, solid velocity; the force out), see cell(), which leaves uncovered cells (ε = 0)
+  /// to the collision (lbm::VectorCellHook); cells several cover (not with single_cover) are
+  /// CellKind::listed and take operator().
   static constexpr bool vectorized = true;
-  /// cell() leaves uncovered cells (ε = 0) as the collision left them, so the fluid sweeps a
-  /// row's whole covered span in one vector loop (lbm::VectorSpanHook).
-  static constexpr bool spans_plain = true;
   const PsmCoupling<L, T, Scheme>* state = nullptr;
   const T* eps = nullptr;            ///< per padded cell: min(ε, 1) of the covering particle
   std::array<const T*, L::D> u_s{};  ///< per padded cell: its solid velocity

@@ -396,7 +396,7 @@ class Fluid {
           plain_cells(base, ro, wo, b, e, omega);
           return;
         }
-        if constexpr (VectorSpanHook<Hook, L, T>) {
+        if constexpr (VectorCellHook<Hook, L, T>) {
           // One vector loop from the first to the last non-plain cell (the hook keeps the plain
           // ones), plain loops on either side.
           const index_t s = first_non_plain(kind, b, e);
@@ -417,23 +417,6 @@ class Fluid {
         while (c < e) {
           index_t s = first_non_plain(kind, c, e);
           plain_cells(base, ro, wo, c, s, omega);
-          if constexpr (VectorCellHook<Hook, L, T>) {
-            // A stretch of covered cells in one vector loop, then the cells after it that are
-            // not updated (skipped, or any other kind, as the scalar path leaves them), so that
-            // every pass advances.
-            const auto covered = [&](index_t x) {
-              return kind[x] == static_cast<std::uint8_t>(CellKind::hooked) ||
-                     kind[x] == static_cast<std::uint8_t>(CellKind::replaced);
-            };
-            index_t t = s;
-            while (t < e && covered(t)) ++t;
-            vector_hooked_cells(base, ro, wo, s, t, omega);
-            for (; t < e && kind[t] != 0 && !covered(t); ++t)
-              if (kind[t] == static_cast<std::uint8_t>(CellKind::listed))
-                hooked_cell<true>(base, ro, wo, t, omega);
-            c = t;
-            continue;
-          }
           for (; s < e && kind[s] != 0; ++s)
             if constexpr (Hook::active) {
               if (kind[s] == static_cast<std::uint8_t>(CellKind::hooked) ||

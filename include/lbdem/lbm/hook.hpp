@@ -49,9 +49,13 @@ concept ClassifiesCells = requires(const H& h) {
 
 /// Whether hook H updates its cells in the fluid's vector loop: `H::vectorized == true` and an
 /// inline `h.cell(c, f_pre, f_post, rho, u, omega)` that reads and writes only per-cell arrays
-/// indexed by c (no lists, no branches on data), so that a stretch of hooked cells vectorizes
-/// like plain ones. The fluid then sweeps stretches of hooked and replaced cells with it (always
-/// colliding: a replaced cell's hook discards the collision itself) and never calls operator().
+/// indexed by c (no lists, no branches on data) and leaves a cell it does not cover as the
+/// fluid's collision left it, selecting on its own per-cell data. Such a hook marks no cell
+/// skipped. The fluid sweeps each row's whole span, from its first to its last non-plain cell, in
+/// one vector loop with it (always colliding: a replaced cell's hook discards the collision
+/// itself), and calls operator() only for listed cells, which cut the span. Spans rather than
+/// stretches of covered cells, because a sphere's chord through a row is a few cells, shorter
+/// than a vector: stretches alone ran mostly in the loop's scalar remainder.
 template <class H, class L, class T>
 concept VectorCellHook = H::active && requires {
   H::vectorized;
@@ -59,17 +63,6 @@ concept VectorCellHook = H::active && requires {
                                      T rho, const T (&u)[L::D]) {
   h.cell(c, pre, post, rho, u, rho);
 };
-
-/// A VectorCellHook that also declares `H::spans_plain == true`: its cell() leaves a plain cell
-/// (one it does not cover) as the fluid's collision left it, selecting on its own per-cell data,
-/// and it marks no cell skipped. Listed cells in a span take the scalar update in between. The
-/// fluid then sweeps each row's whole span from its first to its last non-plain cell in one vector
-/// loop: a sphere's chord through a row is a few cells, shorter than a vector, so stretches of
-/// covered cells alone ran mostly scalar.
-template <class H, class L, class T>
-concept VectorSpanHook = VectorCellHook<H, L, T> && requires {
-  H::spans_plain;
-} && bool(H::spans_plain);
 
 struct NoHook {
   static constexpr bool active = false;
