@@ -12,12 +12,14 @@
 // has moved past its margin; the partially saturated map is rebuilt every step whatever the speed).
 // Schemes: the paper's PSM, Noble-Torczynski PSM, bounce-back (Wen force). Counters: MLUPS (fluid
 // cell updates per second), particle_steps/s; compare with BM_FluidOnly (run first and again last)
-// in the same invocation. The coupled cases also split each step's wall time into phases, in ms per
-// step: map_ms (map()), prepare_ms (bounce-back's prepare(): refill and re-linking; the PSM has
-// none), fluid_ms (the fluid step with the hook) and finish_ms (finish() and reduce():
-// bounce-back's link pass, the PSM's force reduction). BM_Coupled<BB,skip>: bounce-back with the
-// solid nodes skipped by the sweep, for comparison. BM_FluidOnly<TRT> and BM_Coupled<BB,TRT>:
-// bounce-back with TRT (Lambda = 3/16, exact half-way walls) against the TRT kernel.
+// in the same invocation; `ratio` is the coupled step over a fluid-only kernel stepped in blocks of
+// 32 between the coupled ones (fluid_ref_ms), the same-moment figure. The coupled cases also split
+// each step's wall time into phases, in ms per step: map_ms (map()), prepare_ms (bounce-back's
+// prepare(): refill and re-linking; the PSM has none), fluid_ms (the fluid step with the hook) and
+// finish_ms (finish() and reduce(): bounce-back's link pass, the PSM's force reduction).
+// BM_Coupled<BB,skip>: bounce-back with the solid nodes skipped by the sweep, for comparison.
+// BM_FluidOnly<TRT> and BM_Coupled<BB,TRT>: bounce-back with TRT (Lambda = 3/16, exact half-way
+// walls) against the TRT kernel.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -149,6 +151,14 @@ void BM_Coupled(benchmark::State& state) {
   if constexpr (requires { psm.set_link_threads(State::LinkThreads::by_sweep_row); })
     if (mode == 3) psm.set_link_threads(State::LinkThreads::by_sweep_row);
   double remarked = 0, relinked = 0, links = 0;
+  // The fluid-only kernel of the same box, stepped in blocks between blocks of coupled steps
+  // (timing paused), so that the ratio compares both at the same moment of a machine whose speed
+  // drifts by up to 1.5x within minutes. Blocks rather than alternate steps: each block runs on
+  // its own populations, warm as in a run.
+  lbm::Fluid<L, T, C, lbm::AA> reference(box(), collision<C>());
+  constexpr int block = 32;
+  double reference_s = 0;
+  long long reference_steps = 0, in_block = 0;
   using clock = std::chrono::steady_clock;
   double phase[4] = {0, 0, 0, 0};  // map, prepare, fluid, finish (s)
   const auto since = [](clock::time_point& t) {
@@ -158,6 +168,15 @@ void BM_Coupled(benchmark::State& state) {
     return s;
   };
   for (auto _ : state) {
+    if (!map_only && !finish_only && ++in_block == block) {
+      state.PauseTiming();
+      const auto t0 = clock::now();
+      for (int k = 0; k < block; ++k) reference.step();
+      reference_s += std::chrono::duration<double>(clock::now() - t0).count();
+      reference_steps += block;
+      in_block = 0;
+      state.ResumeTiming();
+    }
     auto t = clock::now();
     if constexpr (requires { psm.finish(fluid); })
       if (finish_only) {
@@ -208,6 +227,13 @@ void BM_Coupled(benchmark::State& state) {
       state.counters["ns_per_link"] = phase[3] * per_step * 1e6 / nl;
     }
   if (finish_only) return;  // no fluid step: no cell or particle updates to count
+  if (reference_steps > 0) {
+    // the coupled step (its phases) over the fluid-only step of the same blocks
+    const double step_ms = (phase[0] + phase[1] + phase[2] + phase[3]) * per_step;
+    const double reference_ms = reference_s * 1e3 / double(reference_steps);
+    state.counters["fluid_ref_ms"] = reference_ms;
+    state.counters["ratio"] = step_ms / reference_ms;
+  }
   state.counters["MLUPS"] =
       benchmark::Counter(cells * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
   state.counters["particle_steps/s"] = benchmark::Counter(
