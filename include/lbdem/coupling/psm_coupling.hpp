@@ -157,18 +157,18 @@ class PsmCoupling {
     map_.build(centres, radii);
     const index_t cap = map_.entry_capacity();
     const auto ucap = static_cast<std::size_t>(cap);
-    us_.resize(ucap);
     force_.resize(ucap);
+    us_.resize(ucap);  // written for the entries of listed cells only
+    vel_.assign(velocity.begin(), velocity.end());
+    omega_.assign(omega.begin(), omega.end());
     const auto np = static_cast<index_t>(centres.size());
     parallel_for_work(np, cap, [&](index_t p) {
-      const auto sp = static_cast<std::size_t>(p);
       const auto b = static_cast<std::size_t>(map_.entry_begin(p));
       const std::size_t n = map_.cells_of(p).size();
-      for (std::size_t k = b; k < b + n; ++k) {
-        const vec& r = map_.offset(static_cast<index_t>(k));
-        us_[k] = velocity[sp] + dem::cross<T, D>(omega[sp], r);
-        force_[k] = vec::Zero();  // stays zero where no fluid cell is updated (solid mask)
-      }
+      // stays zero where no fluid cell is updated (solid mask) and for the entries a single
+      // cover leaves out
+      std::fill(force_.begin() + static_cast<std::ptrdiff_t>(b),
+                force_.begin() + static_cast<std::ptrdiff_t>(b + n), vec::Zero());
     });
     // Per covered cell: the fluid's index, its first entry and the cell kind, in parallel; the
     // cover counts are checked afterwards (an error names the cell).
@@ -200,12 +200,15 @@ class PsmCoupling {
         const auto spc = static_cast<std::size_t>(pc);
         best_[static_cast<std::size_t>(k)] = best;
         cell_eps_[spc] = std::min(map_.entry(best).eps, T(1));
+        const vec us = solid_velocity(best);
         for (int a = 0; a < D; ++a) {
-          cell_us_[static_cast<std::size_t>(a)][spc] = us_[static_cast<std::size_t>(best)][a];
+          cell_us_[static_cast<std::size_t>(a)][spc] = us[a];
           cell_force_[static_cast<std::size_t>(a)][spc] = T(0);  // stays 0 off the fluid
         }
       } else {
         best_[static_cast<std::size_t>(k)] = -1;  // apply() writes its entries' forces
+        for (index_t e = map_.first_entry(c); e >= 0; e = map_.next_entry(e))
+          us_[static_cast<std::size_t>(e)] = solid_velocity(e);  // what apply() gathers
       }
       looked_up_[static_cast<std::size_t>(k)] = pc;
     });
@@ -310,7 +313,7 @@ class PsmCoupling {
     if constexpr (Scheme::single_cover) {
       const index_t best = best_entry(k0);
       covers[0] = {Scheme::weighting::weight(std::min(map_.entry(best).eps, T(1)), tau),
-                   us_[static_cast<std::size_t>(best)]};
+                   solid_velocity(best)};
       ids[0] = best;
       return 1;
     } else {
@@ -318,14 +321,26 @@ class PsmCoupling {
       T total = 0;
       for (index_t k = k0; k >= 0 && n < max_covers; k = map_.next_entry(k), ++n) {
         const T b = Scheme::weighting::weight(std::min(map_.entry(k).eps, T(1)), tau);
-        covers[n] = {b, us_[static_cast<std::size_t>(k)]};
+        covers[n] = {b, vec::Zero()};
         ids[n] = k;
         total += b;
       }
+      // a listed cell's velocities were stored by map(); a single entry's are computed
+      for (int m = 0; m < n; ++m)
+        covers[m].u_s = n == 1 ? solid_velocity(ids[m]) : us_[static_cast<std::size_t>(ids[m])];
       if (total > T(1))
         for (int m = 0; m < n; ++m) covers[m].weight /= total;
       return n;
     }
+  }
+
+  /// The velocity of entry k's particle at its cell's centre, u + ω × r, from the particle and
+  /// the entry's offset. map() stores it per covered cell for the vector update and per entry
+  /// only for listed cells (us_), whose scalar update in the sweep gathers it: storing it for
+  /// every entry cost the map more than it saved.
+  [[nodiscard]] vec solid_velocity(index_t k) const {
+    const auto p = static_cast<std::size_t>(map_.entry(k).particle);
+    return vel_[p] + dem::cross<T, D>(omega_[p], map_.offset(k));
   }
 
   /// The entry with the largest coverage from k0 on (the first of equals): single cover.
@@ -351,7 +366,9 @@ class PsmCoupling {
   std::vector<index_t> lookup_, looked_up_;
   std::vector<std::uint8_t> kinds_;
   std::vector<std::uint16_t> covers_;  ///< per covered cell: how many particles cover it
-  std::vector<vec> us_, forces_;
+  std::vector<vec> us_;             ///< per entry of a listed cell: its particle's velocity there
+  std::vector<vec> vel_, forces_;   ///< per particle: the map's velocities; the forces
+  std::vector<ang> omega_;          ///< per particle: the map's angular velocities
   mutable std::vector<vec> force_;  // written by apply() from the sweep, one slot per entry
   // Vector cells (one covering particle, or the best with single_cover): per padded cell, its
   // min(ε, 1), solid velocity and the cell's force (written by the vector update or apply()); per
