@@ -157,26 +157,20 @@ class PsmCoupling {
     map_.build(centres, radii);
     const index_t cap = map_.entry_capacity();
     const auto ucap = static_cast<std::size_t>(cap);
+    // Per entry, all written below for the entries of every covered cell: where its force is
+    // (entry_cell_), and for listed cells' entries the force and solid velocity themselves.
     force_.resize(ucap);
-    us_.resize(ucap);  // written for the entries of listed cells only
+    us_.resize(ucap);
+    entry_cell_.resize(ucap);
     vel_.assign(velocity.begin(), velocity.end());
     omega_.assign(omega.begin(), omega.end());
     const auto np = static_cast<index_t>(centres.size());
-    parallel_for_work(np, cap, [&](index_t p) {
-      const auto b = static_cast<std::size_t>(map_.entry_begin(p));
-      const std::size_t n = map_.cells_of(p).size();
-      // stays zero where no fluid cell is updated (solid mask) and for the entries a single
-      // cover leaves out
-      std::fill(force_.begin() + static_cast<std::ptrdiff_t>(b),
-                force_.begin() + static_cast<std::ptrdiff_t>(b + n), vec::Zero());
-    });
     // Per covered cell: the fluid's index, its first entry and the cell kind, in parallel; the
     // cover counts are checked afterwards (an error names the cell).
     const auto covered = map_.covered_cells();
     const auto nc = static_cast<index_t>(covered.size());
     looked_up_.resize(covered.size());
     covers_.resize(covered.size());
-    best_.resize(covered.size());
     parallel_for_work(nc, nc, [&](index_t k) {
       const index_t c = covered[static_cast<std::size_t>(k)];
       const auto x = interior_coords(c);
@@ -198,17 +192,22 @@ class PsmCoupling {
       if (vector_cell) {  // the per-cell arrays of the vector update
         const index_t best = best_entry(map_.first_entry(c));
         const auto spc = static_cast<std::size_t>(pc);
-        best_[static_cast<std::size_t>(k)] = best;
+        // the best entry's force is the cell's; the others (single cover) get none
+        for (index_t e = map_.first_entry(c); e >= 0; e = map_.next_entry(e))
+          entry_cell_[static_cast<std::size_t>(e)] = e == best ? pc : no_force;
         cell_eps_[spc] = std::min(map_.entry(best).eps, T(1));
         const vec us = solid_velocity(best);
         for (int a = 0; a < D; ++a) {
           cell_us_[static_cast<std::size_t>(a)][spc] = us[a];
           cell_force_[static_cast<std::size_t>(a)][spc] = T(0);  // stays 0 off the fluid
         }
-      } else {
-        best_[static_cast<std::size_t>(k)] = -1;  // apply() writes its entries' forces
-        for (index_t e = map_.first_entry(c); e >= 0; e = map_.next_entry(e))
-          us_[static_cast<std::size_t>(e)] = solid_velocity(e);  // what apply() gathers
+      } else {  // apply() gathers the velocities and writes the forces (none off the fluid)
+        for (index_t e = map_.first_entry(c); e >= 0; e = map_.next_entry(e)) {
+          const auto se = static_cast<std::size_t>(e);
+          entry_cell_[se] = own_force;
+          us_[se] = solid_velocity(e);
+          force_[se] = vec::Zero();
+        }
       }
       looked_up_[static_cast<std::size_t>(k)] = pc;
     });
@@ -269,17 +268,9 @@ class PsmCoupling {
     return s;
   }
 
-  /// Sums the per-entry forces of the last fluid step into each particle's force and torque.
+  /// Sums the forces of the last fluid step into each particle's force and torque: per entry,
+  /// the cell's force for a vector cell, the entry's own for a listed cell.
   void reduce() {
-    // each vector cell's force to its particle's entry (listed cells wrote theirs in apply())
-    parallel_for_work(
-        static_cast<index_t>(best_.size()), static_cast<index_t>(best_.size()), [&](index_t k) {
-          const index_t best = best_[static_cast<std::size_t>(k)];
-          if (best < 0) return;
-          const auto pc = static_cast<std::size_t>(looked_up_[static_cast<std::size_t>(k)]);
-          vec& f = force_[static_cast<std::size_t>(best)];
-          for (int a = 0; a < D; ++a) f[a] = cell_force_[static_cast<std::size_t>(a)][pc];
-        });
     const index_t np = map_.particle_count();
     parallel_for_work(np, map_.entry_capacity(), [&](index_t p) {
       const auto b = static_cast<std::size_t>(map_.entry_begin(p));
@@ -287,8 +278,16 @@ class PsmCoupling {
       vec F = vec::Zero();
       ang M = ang::Zero();
       for (std::size_t k = b; k < b + n; ++k) {
-        F += force_[k];
-        M += dem::cross<T, D>(map_.offset(static_cast<index_t>(k)), force_[k]);
+        const index_t pc = entry_cell_[k];
+        if (pc == no_force) continue;
+        vec f;
+        if (pc >= 0)
+          for (int a = 0; a < D; ++a)
+            f[a] = cell_force_[static_cast<std::size_t>(a)][static_cast<std::size_t>(pc)];
+        else
+          f = force_[k];
+        F += f;
+        M += dem::cross<T, D>(map_.offset(static_cast<index_t>(k)), f);
       }
       forces_[static_cast<std::size_t>(p)] = F;
       torques_[static_cast<std::size_t>(p)] = M;
@@ -376,7 +375,10 @@ class PsmCoupling {
   std::vector<T> cell_eps_;
   std::array<std::vector<T>, D> cell_us_;
   mutable std::array<std::vector<T>, D> cell_force_;
-  std::vector<index_t> best_;  ///< per covered cell: its vector entry, −1 for a listed cell
+  /// Per entry: the padded cell whose per-cell force is the entry's (the vector entry of a vector
+  /// cell), own_force (a listed cell's: in force_) or no_force (left out by a single cover).
+  std::vector<index_t> entry_cell_;
+  static constexpr index_t own_force = -1, no_force = -2;
   std::vector<ang> torques_;
 };
 
