@@ -370,8 +370,7 @@ class PsmCoupling {
   std::vector<ang> omega_;          ///< per particle: the map's angular velocities
   mutable std::vector<vec> force_;  // written by apply() from the sweep, one slot per entry
   // Vector cells (one covering particle, or the best with single_cover): per padded cell, its
-  // min(ε, 1), solid velocity and the cell's force (written by the vector update or apply()); per
-  // covered cell, its entry.
+  // min(ε, 1), solid velocity and the cell's force (written by the vector update or apply()).
   std::vector<T> cell_eps_;
   std::array<std::vector<T>, D> cell_us_;
   mutable std::array<std::vector<T>, D> cell_force_;
