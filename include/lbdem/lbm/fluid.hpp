@@ -398,10 +398,18 @@ class Fluid {
         }
         if constexpr (VectorCellHook<Hook, L, T>) {
           // One vector loop from the first to the last non-plain cell (the hook keeps the plain
-          // ones), plain loops on either side.
-          const index_t s = first_non_plain(kind, b, e);
+          // ones), plain loops on either side. The span is widened to whole blocks of a cache
+          // line's cells counted from the run's start, so that neither it nor the plain pieces
+          // end in a scalar remainder: a sphere's chord is shorter than a vector at 8 cells per
+          // diameter, and the unwidened span ran mostly in its loop's scalar epilogue.
+          index_t s = first_non_plain(kind, b, e);
           index_t t = e;
           while (t > s && kind[t - 1] == 0) --t;
+          if (s < t) {
+            constexpr index_t block = 64 / static_cast<index_t>(sizeof(T));
+            s = b + (s - b) / block * block;
+            t = std::min(e, b + (t - b + block - 1) / block * block);
+          }
           plain_cells(base, ro, wo, b, s, omega);
           for (index_t c = s; c < t;) {  // listed cells (rare: particles in contact) cut the span
             index_t m = c;
