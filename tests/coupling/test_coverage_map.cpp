@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <numbers>
 #include <vector>
 
@@ -47,6 +48,28 @@ TEST(CoverageMap, WrapsAcrossPeriodicAxesAndClipsClosedOnes) {
   CoverageMap<double, 3> closed(CellGrid<3>{{16, 16, 16}, {false, false, false}});
   closed.build(std::vector<V3>{{-0.5, 8.0, 8.0}}, std::vector<double>{r});
   EXPECT_NEAR(closed.covered_volume(0), 0.5 * sphere_volume(r), 0.3);
+}
+
+// A padded grid (the fluid's ghost layer) shifts every index by the padding and covers no padding
+// cell: a sphere straddling two periodic faces and a closed one, against the compact layout.
+TEST(CoverageMap, PaddedGridIndexesCellsLikeTheFluidAndCoversNoPadding) {
+  const std::array<bool, 3> axes{true, false, true};
+  CoverageMap<double, 3> compact(CellGrid<3>{{12, 10, 14}, axes});
+  CoverageMap<double, 3> padded(CellGrid<3>{{12, 10, 14}, axes, {1, 1, 1}});
+  const std::vector<V3> c = {{0.2, 0.4, 13.1}};
+  const std::vector<double> r = {2.6};
+  compact.build(c, r);
+  padded.build(c, r);
+  const auto a = compact.cells_of(0), b = padded.cells_of(0);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 0u);
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    const auto x = a[j].cell % 12, y = a[j].cell / 12 % 10, z = a[j].cell / 120;
+    EXPECT_EQ(b[j].cell, (x + 1) + 14 * ((y + 1) + 12 * (z + 1)));
+    EXPECT_EQ(b[j].eps, a[j].eps);
+  }
+  EXPECT_EQ(padded.covered_cells().size(), compact.covered_cells().size());
+  EXPECT_EQ(padded.grid().cell_count(), 14 * 12 * 16);
 }
 
 TEST(CoverageMap, RebuildReusesStorageAndForgetsOldCells) {

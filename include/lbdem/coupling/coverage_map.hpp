@@ -20,22 +20,26 @@
 
 namespace lbdem::coupling {
 
-/// Grid the map refers to: interior cells only, x fastest, cell (x, y[, z]) has index
-/// x + nx·(y + ny·z), its centre at the integer coordinates (lattice units).
+/// Grid the map refers to: `extent` cells per axis, centred at the integer coordinates (lattice
+/// units), x fastest. `pad` layers of cells that the map never covers surround them on each side
+/// (0 by default): cell (x, y[, z]) has index (x + p_x) + n_x·((y + p_y) + n_y·(z + p_z)), n_a =
+/// extent_a + 2 p_a. With the fluid's ghost layer as `pad` the map's cell indices are the fluid's
+/// own, so no conversion is needed between the two.
 template <int D>
 struct CellGrid {
   static_assert(D == 2 || D == 3, "CellGrid: dimension must be 2 or 3");
   std::array<index_t, D> extent{};
   std::array<bool, D> periodic{};
+  std::array<index_t, D> pad{};
 
   [[nodiscard]] index_t cell_count() const {
     index_t n = 1;
-    for (index_t e : extent) n *= e;
+    for (int a = 0; a < D; ++a) n *= extent[a] + 2 * pad[a];
     return n;
   }
   [[nodiscard]] index_t index(const std::array<index_t, D>& x) const {
-    index_t id = x[D - 1];
-    for (int a = D - 2; a >= 0; --a) id = id * extent[a] + x[a];
+    index_t id = x[D - 1] + pad[D - 1];
+    for (int a = D - 2; a >= 0; --a) id = id * (extent[a] + 2 * pad[a]) + x[a] + pad[a];
     return id;
   }
 };
@@ -59,8 +63,8 @@ class CoverageMap {
   explicit CoverageMap(CellGrid<D> grid, Estimator estimator = {})
       : grid_(grid), estimator_(estimator) {
     for (int a = 0; a < D; ++a)
-      require(grid.extent[a] > 0, "CoverageMap: grid extent along axis ", a, " is ", grid.extent[a],
-              ", must be > 0");
+      require(grid.extent[a] > 0 && grid.pad[a] >= 0, "CoverageMap: grid extent along axis ", a,
+              " is ", grid.extent[a], " and padding ", grid.pad[a], ", must be > 0 and >= 0");
     head_.assign(static_cast<std::size_t>(grid_.cell_count()), -1);
   }
 
@@ -188,14 +192,17 @@ class CoverageMap {
         for (int a = 1; a < D; ++a) {
           rel[a] = T(x[a]) - centre[a];
           const index_t n = grid_.extent[a];
-          wrapped[a] = ((x[a] % n) + n) % n;
+          wrapped[a] = wrap(x[a], n);
         }
         const index_t nx = grid_.extent[0];
         const auto add = [&](index_t xx, T eps) {
           if (eps <= T(0)) return;
-          rel[0] = T(xx) - centre[0];
-          wrapped[0] = ((xx % nx) + nx) % nx;
-          offsets_[static_cast<std::size_t>(k)] = rel;
+          wrapped[0] = wrap(xx, nx);
+          // Component by component: copying `rel` whole after writing rel[0] made a wide load
+          // of a just-stored narrow value, a store-forwarding stall that cost a third of fill().
+          auto& off = offsets_[static_cast<std::size_t>(k)];
+          off[0] = T(xx) - centre[0];
+          for (int a = 1; a < D; ++a) off[a] = rel[a];
           entries_[static_cast<std::size_t>(k++)] = {grid_.index(wrapped),
                                                      static_cast<std::int32_t>(p), eps};
         };
@@ -221,6 +228,15 @@ class CoverageMap {
       if (a == D) break;
     }
     count_[static_cast<std::size_t>(p)] = k - begin_[static_cast<std::size_t>(p)];
+  }
+
+  /// x modulo n in [0, n): one compare and add within a period of the domain (every cell of a
+  /// particle no larger than the domain), the division only beyond.
+  static index_t wrap(index_t x, index_t n) {
+    if (x >= 0 && x < n) return x;
+    if (x < 0 && x >= -n) return x + n;
+    if (x >= n && x < 2 * n) return x - n;
+    return ((x % n) + n) % n;
   }
 
   static bool box_nonempty(const std::array<index_t, D>& lo, const std::array<index_t, D>& hi) {

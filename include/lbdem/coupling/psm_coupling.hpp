@@ -148,12 +148,11 @@ class PsmCoupling {
     require(velocity.size() == centres.size() && omega.size() == centres.size(),
             "PsmCoupling::map: ", centres.size(), " centres but ", velocity.size(),
             " velocities and ", omega.size(), " angular velocities");
-    for (index_t c : looked_up_) {
+    for (index_t c : map_.covered_cells()) {  // the last map's cells, before the rebuild
       lookup_[static_cast<std::size_t>(c)] = -1;
       kinds_[static_cast<std::size_t>(c)] = 0;
       cell_eps_[static_cast<std::size_t>(c)] = T(0);
     }
-    looked_up_.clear();
     map_.build(centres, radii);
     const index_t cap = map_.entry_capacity();
     const auto ucap = static_cast<std::size_t>(cap);
@@ -165,35 +164,33 @@ class PsmCoupling {
     vel_.assign(velocity.begin(), velocity.end());
     omega_.assign(omega.begin(), omega.end());
     const auto np = static_cast<index_t>(centres.size());
-    // Per covered cell: the fluid's index, its first entry and the cell kind, in parallel; the
+    // Per covered cell: its first entry and the cell kind, in parallel; the
     // cover counts are checked afterwards (an error names the cell).
     const auto covered = map_.covered_cells();
     const auto nc = static_cast<index_t>(covered.size());
-    looked_up_.resize(covered.size());
     covers_.resize(covered.size());
     parallel_for_work(nc, nc, [&](index_t k) {
-      const index_t c = covered[static_cast<std::size_t>(k)];
-      const auto x = interior_coords(c);
-      const index_t pc = grid_.cell(x[0], x[1], D == 3 ? x[2] : 0);
+      // The map's cells are the fluid's padded cells (cell_grid() pads it with the ghost layer).
+      const index_t pc = covered[static_cast<std::size_t>(k)];
       int n = 0;
       bool full = false;  // one particle covers the cell fully: B = 1, the collision is unused
-      for (index_t e = map_.first_entry(c); e >= 0; e = map_.next_entry(e)) {
+      for (index_t e = map_.first_entry(pc); e >= 0; e = map_.next_entry(e)) {
         ++n;
         full = full || map_.entry(e).eps >= T(1);
       }
       const bool vector_cell = Scheme::single_cover || n == 1;
       if constexpr (!Scheme::single_cover) full = full && n == 1;
       covers_[static_cast<std::size_t>(k)] = static_cast<std::uint16_t>(std::min(n, 65535));
-      lookup_[static_cast<std::size_t>(pc)] = map_.first_entry(c);
+      lookup_[static_cast<std::size_t>(pc)] = map_.first_entry(pc);
       const auto kind = !vector_cell                                      ? lbm::CellKind::listed
                         : full && full_at_one<typename Scheme::weighting> ? lbm::CellKind::replaced
                                                                           : lbm::CellKind::hooked;
       kinds_[static_cast<std::size_t>(pc)] = static_cast<std::uint8_t>(kind);
       if (vector_cell) {  // the per-cell arrays of the vector update
-        const index_t best = best_entry(map_.first_entry(c));
+        const index_t best = best_entry(map_.first_entry(pc));
         const auto spc = static_cast<std::size_t>(pc);
         // the best entry's force is the cell's; the others (single cover) get none
-        for (index_t e = map_.first_entry(c); e >= 0; e = map_.next_entry(e))
+        for (index_t e = map_.first_entry(pc); e >= 0; e = map_.next_entry(e))
           entry_cell_[static_cast<std::size_t>(e)] = e == best ? pc : no_force;
         cell_eps_[spc] = std::min(map_.entry(best).eps, T(1));
         const vec us = solid_velocity(best);
@@ -202,19 +199,18 @@ class PsmCoupling {
           cell_force_[static_cast<std::size_t>(a)][spc] = T(0);  // stays 0 off the fluid
         }
       } else {  // apply() gathers the velocities and writes the forces (none off the fluid)
-        for (index_t e = map_.first_entry(c); e >= 0; e = map_.next_entry(e)) {
+        for (index_t e = map_.first_entry(pc); e >= 0; e = map_.next_entry(e)) {
           const auto se = static_cast<std::size_t>(e);
           entry_cell_[se] = own_force;
           us_[se] = solid_velocity(e);
           force_[se] = vec::Zero();
         }
       }
-      looked_up_[static_cast<std::size_t>(k)] = pc;
     });
     if constexpr (!Scheme::single_cover)
       for (std::size_t k = 0; k < covers_.size(); ++k)
         if (covers_[k] > max_covers) {
-          const auto x = interior_coords(covered[k]);
+          const auto x = grid_.coords(covered[k]);
           throw InputError(message("lbdem: PsmCoupling: cell (", x[0], ", ", x[1],
                                    D == 3 ? message(", ", x[2]) : std::string(), ") is covered by ",
                                    covers_[k], " particles, more than the ", max_covers,
@@ -351,18 +347,17 @@ class PsmCoupling {
   }
   static CellGrid<D> cell_grid(const lbm::Grid<D>& g, std::array<bool, D> periodic) {
     CellGrid<D> cg;
-    for (int a = 0; a < D; ++a) cg.extent[static_cast<std::size_t>(a)] = g.size(a);
+    for (int a = 0; a < D; ++a) {
+      cg.extent[static_cast<std::size_t>(a)] = g.size(a);
+      cg.pad[static_cast<std::size_t>(a)] = lbm::Grid<D>::ghost;
+    }
     cg.periodic = periodic;
     return cg;
-  }
-  [[nodiscard]] std::array<index_t, 3> interior_coords(index_t c) const {
-    const index_t nx = grid_.size(0), ny = grid_.size(1);
-    return {c % nx, (c / nx) % ny, D == 3 ? c / (nx * ny) : 0};
   }
   lbm::Grid<D> grid_;
   Map map_;
   std::array<bool, D> periodic_;
-  std::vector<index_t> lookup_, looked_up_;
+  std::vector<index_t> lookup_;
   std::vector<std::uint8_t> kinds_;
   std::vector<std::uint16_t> covers_;  ///< per covered cell: how many particles cover it
   std::vector<vec> us_;             ///< per entry of a listed cell: its particle's velocity there
