@@ -5,6 +5,7 @@
 
 #include <array>
 #include <random>
+#include <type_traits>
 
 #include "lbdem/lattice/d2q9.hpp"
 #include "lbdem/lattice/d3q19.hpp"
@@ -153,10 +154,17 @@ void check_omega_all() {
     const double one = Solid::template omega<L, double>(i, c.f.data(), c.rho, c.u.data(), us, tau);
     EXPECT_NEAR(all[i], one, 1e-16) << Solid::name << " i = " << i;
   }
+  // MechSys's closed form from u_s alone (the odd part of f^eq): the same to rounding.
+  if constexpr (std::is_same_v<Solid, SolidMechSys>) {
+    double direct[L::Q];
+    Solid::template omega_from_velocity<L, double>(c.f.data(), c.rho, us, direct);
+    for (int i = 0; i < L::Q; ++i) EXPECT_NEAR(direct[i], all[i], 1e-16) << "i = " << i;
+  }
 }
 TEST(Psm, OmegaAllMatchesPerDirection) {
   check_omega_all<SolidNobleTorczynski, D3Q19>();
   check_omega_all<SolidSuperposition, D3Q19>();
   check_omega_all<SolidMechSys, D2Q9>();
+  check_omega_all<SolidMechSys, D3Q19>();
 }
 }  // namespace

@@ -130,6 +130,18 @@ struct SolidMechSys {
       out[i] = (f[o] - eq_s[o]) - (f[i] - eq_s[i]);
     });
   }
+  /// The same from u_s alone: only the odd part of f^eq survives f^eq_{−i} − f^eq_i =
+  /// −6 w_i ρ (c_i · u_s), so Ω_i^s = f_{−i} − f_i + 6 w_i ρ (c_i · u_s), without the Q
+  /// equilibria (equal to omega_all up to rounding; the vector cell update uses it).
+  template <lattice::Lattice L, Real T>
+  LBDEM_LBM_INLINE static void omega_from_velocity(const T* f, T rho, const T* us, T* out) {
+    lbm::detail::unroll<L::Q>([&](auto i) {
+      constexpr int o = L::opposite[i];
+      T cu = 0;
+      for (int a = 0; a < L::D; ++a) cu += T(L::c[i][a]) * us[a];
+      out[i] = (f[o] - f[i]) + T(6 * L::w[i]) * rho * cu;
+    });
+  }
 };
 
 template <class S, class L>
@@ -166,9 +178,16 @@ LBDEM_LBM_INLINE void feq_all(T rho, const T* v, T* out) {
 template <lattice::Lattice L, class Solid, Real T>
 LBDEM_LBM_INLINE void add_solid_term(const T* f_pre, T* f_post, const T* eq_u, T rho, T tau, T b,
                                      const T* u_s, T* force) {
-  T eq_s[L::Q], om[L::Q];
-  feq_all<L>(rho, u_s, eq_s);
-  Solid::template omega_all<L, T>(f_pre, eq_u, eq_s, tau, om);
+  T om[L::Q];
+  if constexpr (requires(const T* f, T r, T* o) {
+                  Solid::template omega_from_velocity<L, T>(f, r, f, o);
+                }) {
+    Solid::template omega_from_velocity<L, T>(f_pre, rho, u_s, om);
+  } else {
+    T eq_s[L::Q];
+    feq_all<L>(rho, u_s, eq_s);
+    Solid::template omega_all<L, T>(f_pre, eq_u, eq_s, tau, om);
+  }
   T momentum[L::D] = {};
   lbm::detail::unroll<L::Q>([&](auto i) {
     const T w = b * om[i];
