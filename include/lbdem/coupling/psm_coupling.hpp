@@ -164,8 +164,8 @@ class PsmCoupling {
     vel_.assign(velocity.begin(), velocity.end());
     omega_.assign(omega.begin(), omega.end());
     const auto np = static_cast<index_t>(centres.size());
-    // Per covered cell: its first entry and the cell kind, in parallel; the
-    // cover counts are checked afterwards (an error names the cell).
+    // Per covered cell: its first entry and the cell kind, in parallel; the cover counts are
+    // checked afterwards (an error names the cell).
     const auto covered = map_.covered_cells();
     const auto nc = static_cast<index_t>(covered.size());
     covers_.resize(covered.size());

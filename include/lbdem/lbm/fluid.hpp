@@ -400,8 +400,8 @@ class Fluid {
           // One vector loop from the first to the last non-plain cell (the hook keeps the plain
           // ones), plain loops on either side. The span is widened to whole blocks of a cache
           // line's cells counted from the run's start, so that neither it nor the plain pieces
-          // end in a scalar remainder: a sphere's chord is shorter than a vector at 8 cells per
-          // diameter, and the unwidened span ran mostly in its loop's scalar epilogue.
+          // end in a remainder: a sphere's chord is shorter than a vector at 8 cells per
+          // diameter, and the unwidened span ran partly in its loop's epilogue.
           index_t s = first_non_plain(kind, b, e);
           index_t t = e;
           while (t > s && kind[t - 1] == 0) --t;

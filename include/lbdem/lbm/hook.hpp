@@ -51,10 +51,11 @@ concept ClassifiesCells = requires(const H& h) {
 /// inline `h.cell(c, f_pre, f_post, rho, u, omega)` that reads and writes only per-cell arrays
 /// indexed by c (no lists, no branches on data) and leaves a cell it does not cover as the
 /// fluid's collision left it, selecting on its own per-cell data. Such a hook marks no cell
-/// skipped. The fluid sweeps each row's whole span, from its first to its last non-plain cell, in
-/// one vector loop with it (always colliding: a replaced cell's hook discards the collision
-/// itself), and calls operator() only for listed cells, which cut the span. Spans rather than
-/// stretches of covered cells, because a sphere's chord through a row is a few cells, shorter
+/// skipped. The fluid sweeps each row's whole span, from its first to its last non-plain cell
+/// (widened to whole blocks of a cache line's cells from the run's start, so plain cells at the
+/// ends too), in one vector loop with it (always colliding: a replaced cell's hook discards the
+/// collision itself), and calls operator() only for listed cells, which cut the span. Spans rather
+/// than stretches of covered cells, because a sphere's chord through a row is a few cells, shorter
 /// than a vector: stretches alone ran mostly in the loop's scalar remainder.
 template <class H, class L, class T>
 concept VectorCellHook = H::active && requires {
