@@ -97,6 +97,19 @@ TEST(CoverageMap, RejectsBadInput) {
       lbdem::InputError);
   EXPECT_THROW(map.build(std::vector<V3>{{1, 1, 1}}, std::vector<double>{}), lbdem::InputError);
   EXPECT_THROW((CoverageMap<double, 3>(CellGrid<3>{{8, 0, 8}, {}})), lbdem::InputError);
+  using Map3 = CoverageMap<double, 3>;  // no comma inside the macro's argument
+  const CellGrid<3> padded_badly{{8, 8, 8}, {}, {1, -1, 1}};
+  EXPECT_THROW(
+      {
+        try {
+          const Map3 bad(padded_badly);
+        } catch (const lbdem::InputError& e) {
+          EXPECT_STREQ(e.what(),
+                       "lbdem: CoverageMap: grid padding along axis 1 is -1, must be >= 0");
+          throw;
+        }
+      },
+      lbdem::InputError);
 }
 
 }  // namespace

@@ -62,9 +62,12 @@ class CoverageMap {
 
   explicit CoverageMap(CellGrid<D> grid, Estimator estimator = {})
       : grid_(grid), estimator_(estimator) {
-    for (int a = 0; a < D; ++a)
-      require(grid.extent[a] > 0 && grid.pad[a] >= 0, "CoverageMap: grid extent along axis ", a,
-              " is ", grid.extent[a], " and padding ", grid.pad[a], ", must be > 0 and >= 0");
+    for (int a = 0; a < D; ++a) {
+      require(grid.extent[a] > 0, "CoverageMap: grid extent along axis ", a, " is ", grid.extent[a],
+              ", must be > 0");
+      require(grid.pad[a] >= 0, "CoverageMap: grid padding along axis ", a, " is ", grid.pad[a],
+              ", must be >= 0");
+    }
     head_.assign(static_cast<std::size_t>(grid_.cell_count()), -1);
   }
 

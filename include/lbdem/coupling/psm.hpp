@@ -132,7 +132,7 @@ struct SolidMechSys {
   }
   /// The same from u_s alone: only the odd part of f^eq survives f^eq_{−i} − f^eq_i =
   /// −6 w_i ρ (c_i · u_s), so Ω_i^s = f_{−i} − f_i + 6 w_i ρ (c_i · u_s), without the Q
-  /// equilibria (equal to omega_all up to rounding; the vector cell update uses it).
+  /// equilibria (equal to omega_all up to rounding; add_solid_term, so both cell updates, use it).
   template <lattice::Lattice L, Real T>
   LBDEM_LBM_INLINE static void omega_from_velocity(const T* f, T rho, const T* us, T* out) {
     lbm::detail::unroll<L::Q>([&](auto i) {
