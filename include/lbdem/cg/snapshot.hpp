@@ -8,6 +8,7 @@
 //     0-based rows; j = -1: wall. f is the force on particle i.
 //   series index: t, particles[, contacts] with file paths relative to the index file.
 #include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -289,5 +290,39 @@ void write_snapshot(const Snapshot<D>& s, const std::string& particles_path,
     c << '\n';
   }
 }
+
+/// Writes a series of snapshots and its index, the input of `lbdem-cg --series`: the files
+/// particles_NNNN.csv and contacts_NNNN.csv and series.csv (t, particles, contacts) in `dir`,
+/// the index rewritten after every snapshot so that it is valid while a run goes on.
+class SnapshotSeries {
+ public:
+  explicit SnapshotSeries(std::filesystem::path dir) : dir_(std::move(dir)) {
+    std::filesystem::create_directories(dir_);
+  }
+  template <int D>
+  void write(const Snapshot<D>& s) {
+    require(index_.empty() || s.t > last_t_, "cg: SnapshotSeries: time ", s.t,
+            " does not increase (last ", last_t_, ")");
+    char pn[40], cn[40];
+    std::snprintf(pn, sizeof pn, "particles_%04zu.csv", count_);
+    std::snprintf(cn, sizeof cn, "contacts_%04zu.csv", count_);
+    write_snapshot(s, (dir_ / pn).string(), (dir_ / cn).string());
+    std::ostringstream row;
+    row.precision(17);
+    row << s.t << ',' << pn << ',' << cn << '\n';
+    index_ += row.str();
+    std::ofstream f(dir_ / "series.csv");
+    require(f.good(), "cg: cannot write '", (dir_ / "series.csv").string(), "'");
+    f << "t,particles,contacts\n" << index_;
+    ++count_, last_t_ = s.t;
+  }
+  [[nodiscard]] std::size_t size() const { return count_; }
+
+ private:
+  std::filesystem::path dir_;
+  std::string index_;
+  std::size_t count_ = 0;
+  double last_t_ = 0;
+};
 
 }  // namespace lbdem::cg

@@ -19,6 +19,7 @@
 // j = -1 and branch_j = 0 (cg uses branch_i only).
 #include <concepts>
 
+#include "lbdem/cg/snapshot.hpp"
 #include "lbdem/cg/view.hpp"
 #include "lbdem/core/types.hpp"
 #include "lbdem/dem/contact_view.hpp"
@@ -93,6 +94,39 @@ CgViews<typename Sys::T, Sys::D> cg_views(const Sys& system) {
   CgViews<typename Sys::T, Sys::D> v;
   v.update(system);
   return v;
+}
+
+/// The system's particles and contacts at time t as a cg::Snapshot, the files `lbdem-cg --series`
+/// reads (cg::write_snapshot): forces on i, branch vectors from the contact point to the centres
+/// (cg's convention, the opposite of dem's), j = −1 for a wall.
+template <class Sys>
+cg::Snapshot<Sys::D> snapshot_of(const Sys& system, double t) {
+  constexpr int D = Sys::D;
+  const auto& p = system.particles;
+  cg::Snapshot<D> snap;
+  snap.t = t;
+  for (int a = 0; a < D; ++a) {
+    const auto sa = static_cast<std::size_t>(a);
+    snap.x[sa].assign(p.x[sa].begin(), p.x[sa].end());
+    snap.v[sa].assign(p.v[sa].begin(), p.v[sa].end());
+  }
+  snap.r.assign(p.radius.begin(), p.radius.end());
+  snap.m.assign(p.mass.begin(), p.mass.end());
+  dem::ContactView<typename Sys::T, D> cv;
+  system.export_contacts(cv);
+  snap.has_branches = true;
+  for (index_t k = 0; k < cv.size(); ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    snap.ci.push_back(cv.i[u]), snap.cj.push_back(cv.j[u]);
+    for (int a = 0; a < D; ++a) {
+      const auto sa = static_cast<std::size_t>(a);
+      snap.cp[sa].push_back(double(cv.point[u][a]));
+      snap.f[sa].push_back(double(cv.f_normal[u][a] + cv.f_tangential[u][a]));
+      snap.bi[sa].push_back(-double(cv.branch_i[u][a]));
+      snap.bj[sa].push_back(-double(cv.branch_j[u][a]));
+    }
+  }
+  return snap;
 }
 
 }  // namespace lbdem::solver

@@ -32,6 +32,7 @@
 // mass, f_ext / t_ext hold the hydrodynamic load plus the virtual-mass return m_a a.
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <optional>
 #include <span>
 #include <string>
@@ -221,7 +222,13 @@ class Solver {
   /// Fluid and particles (or a fluid alone) from a physical scene (scene.hpp): Δx from the
   /// resolution, Δt and τ from the time-step choice (units::Converter, with its guards), the box
   /// snapped to whole cells, one box for the DEM and the fluid, the model's collision at that τ.
-  explicit Solver(const Scene<D>& scene) requires has_fluid : Solver(derive(scene)) {}
+  explicit Solver(const Scene<D>& scene) requires(has_fluid)
+      : Solver(derive(scene), [](double tau) { return detail::collision_for<M>(tau); }) {}
+  /// The same with the collision operator made by make_collision(tau) (e.g. an LES constant).
+  template <class MakeCollision>
+  requires(has_fluid&& std::invocable<MakeCollision&, double>)
+      Solver(const Scene<D>& scene, MakeCollision&& make_collision)
+      : Solver(derive(scene), make_collision) {}
 
   Solver(const Solver&) = delete;  // the fluid's hook points into this object
   Solver& operator=(const Solver&) = delete;
@@ -371,12 +378,14 @@ class Solver {
     for (int a = 0; a < D; ++a) box.periodic[std::size_t(a)] = fd.periodic(a);
     return {box, std::move(fd), FluidUnits{conv.dx(), conv.dt(), sc.fluid.density}, conv};
   }
-  explicit Solver(Derived d) requires(has_fluid&& has_particles)
-      : Solver(d.box, std::move(d.fluid), d.units, detail::collision_for<M>(d.converter.tau())) {
+  template <class Make>
+  Solver(Derived d, Make&& make) requires(has_fluid&& has_particles)
+      : Solver(d.box, std::move(d.fluid), d.units, make(d.converter.tau())) {
     converter_.emplace(d.converter);
   }
-  explicit Solver(Derived d) requires(has_fluid && !has_particles)
-      : Solver(std::move(d.fluid), d.units, detail::collision_for<M>(d.converter.tau())) {
+  template <class Make>
+  Solver(Derived d, Make&& make) requires(has_fluid && !has_particles)
+      : Solver(std::move(d.fluid), d.units, make(d.converter.tau())) {
     converter_.emplace(d.converter);
   }
 
