@@ -1,22 +1,22 @@
-// Submerged granular column collapse (Ge et al., arXiv 2408.13730; DESIGN.md §8): the project's
-// main job. A column of glass beads is deposited behind a gate, the tank is filled with water
-// (at rest), the gate is removed and the column collapses through the water. LBM (D2Q9 disks or a
+// Submerged granular column collapse (Ge et al., arXiv 2408.13730; docs/design.md §8): the
+// project's main job. A column of glass beads is deposited behind a gate, the tank is filled with
+// liquid at rest, the gate is removed and the column collapses through it. LBM (D2Q9 disks or a
 // D3Q19 slab, periodic across its width or, with --side-walls, between walls as in the paper's
-// tank; --rough-base puts it on a layer of fixed grains) coupled to DEM by the partially
-// saturated method.
+// tank; --rough-base puts it on a layer of fixed grains) coupled to DEM by the scheme --scheme
+// names (scheme_*.cpp, one translation unit each; run.hpp holds the run).
 //
 // Writes to --out:
 //   front.csv      t, front, height of the connected deposit
-//   summary.json   every input, the derived lattice parameters, L_f, H_f, run-out, cost
+//   summary.json   every input, the derived lattice parameters, L_f, H_f, run-out, final φ, cost;
+//                  whether the run completed (a stopped run reports its last recorded state)
+//   limiter.csv    with --scheme paper: cells limited per step, momentum the limiter removed
 //   particles.pvd + particles_NNNN.vtp, fluid.pvd + fluid_NNNN.vti (physical units)
-//   snapshots/series.csv + particles_NNNN.csv + contacts_NNNN.csv with --snapshot-every, the
-//                  input of the coarse-graining tool: lbdem-cg --series
-//                  out/collapse/snapshots/series.csv
+//   snapshots/     with --snapshot-every: series.csv + particles_/contacts_NNNN.csv for
+//                  lbdem-cg --series
+//   cg/            with --cg-every: the paper's RVE fields and probes in time (docs/guide-cg.md)
 //
 // Defaults: a small column (L_i = 3 cm, A = 1.33) in a 2D 15 cm tank at 7 cells per mean diameter,
-// in the paper's most viscous fluid (η_f = 0.5 g/(cm s)), 0.5 s of flow: about a minute on two
-// cores. Water (η_f = 1 cP) at 6 cells per bead forces τ − ½ ≈ 10⁻³: use TRT or Smagorinsky.
-// The paper's column is
+// in the paper's most viscous fluid (η_f = 0.5 g/(cm s)), 0.5 s of flow. The paper's column is
 //   collapse --length 0.09 --tank-length 0.38 --t-end 3
 // and a thin 3D slab is --dim 3 (cost: ~ (slab width / Δx) × the 2D run, with D3Q19).
 #include "../common/column_options.hpp"
@@ -64,15 +64,29 @@ int main(int argc, char** argv) {
     cli.option("--vtk-every", r.vtk_every, "VTK output interval (s); 0: none");
     cli.option("--snapshot-every", r.snapshot_every,
                "particle/contact CSV snapshots for lbdem-cg (s); 0: none");
+    cli.option("--cg-every", r.cg_every,
+               "coarse-grain the grains in the run every this many s into OUT/cg (the paper's "
+               "RVE grid and probes; 0.01: its 100 fps; 0: none)");
+    std::string probes;
+    cli.option("--probes", probes,
+               "probes NAME:x,z;NAME:x,z... (x in L_i, z in H_i; empty: C1-C7, docs/guide-cg.md)");
     cli.option("--out", r.out, "output folder");
     if (!cli.parse(argc, argv)) return 0;
+    for (std::size_t b = 0; b < probes.size();) {
+      const std::size_t e = std::min(probes.find(';', b), probes.size());
+      if (e > b) r.probes.push_back(probes.substr(b, e - b));
+      b = e + 1;
+    }
+    r.inputs = cli.to_json();
     lbdem::require(r.dim == 2 || r.dim == 3, "--dim = ", r.dim, " must be 2 or 3");
     lbdem::require(r.cells_per_diameter >= 2, "--cells-per-diameter = ", r.cells_per_diameter,
                    " must be >= 2");
     lbdem::require(r.viscosity > 0 && r.fluid_density > 0,
                    "--viscosity and --fluid-density must be > 0");
-    lbdem::require(r.t_end > 0 && r.csv_every > 0 && r.vtk_every >= 0 && r.snapshot_every >= 0,
-                   "--t-end and --csv-every must be > 0, --vtk-every and --snapshot-every >= 0");
+    lbdem::require(r.t_end > 0 && r.csv_every > 0 && r.vtk_every >= 0 && r.snapshot_every >= 0 &&
+                       r.cg_every >= 0,
+                   "--t-end and --csv-every must be > 0, --vtk-every, --snapshot-every and "
+                   "--cg-every >= 0");
     lbdem::require(seed >= 0, "--seed = ", seed, " must be >= 0");
     c.seed = unsigned(seed);
     c.validate();

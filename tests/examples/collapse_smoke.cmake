@@ -13,7 +13,7 @@ foreach(f summary.json front.csv particles.pvd fluid.pvd particles_0000.vtp flui
 endforeach()
 file(READ ${OUT}/summary.json s)
 string(JSON front GET "${s}" final_front)
-string(JSON length GET "${s}" inputs column_length)
+string(JSON length GET "${s}" inputs length)
 if(front LESS length)
   message(FATAL_ERROR "front ${front} m is behind the gate at ${length} m")
 endif()
