@@ -112,7 +112,7 @@ int run(const Options& o, io::Json summary, MakeCollision make_collision) {
                     {"t_s", "z_centre_m", "gap_m", "u_z_m_s", "re"});
   // The maximum counts only states the fluid's monitor has passed (every `every` steps): a run
   // that stops reports what came before the failure, never a diverged velocity.
-  double u_max = 0, t_max = 0, u_pending = 0, t_pending = 0;
+  double u_max = 0, t_max = 0, u_pending = 0, t_pending = 0, u_gap3 = -1;
   const long every = std::max(1L, long(s.fluid().monitor().every));
   const auto t0 = std::chrono::steady_clock::now();
   long done = 0;
@@ -124,6 +124,7 @@ int run(const Options& o, io::Json summary, MakeCollision make_collision) {
       const double z = double(P.x[2][0]), u = -sgn * double(P.v[2][0]);
       const double gap = sgn > 0 ? z - r : double(box.hi[2]) - z - r;
       if (u > u_pending) u_pending = u, t_pending = s.time();
+      if (u_gap3 < 0 && gap < 3 * o.diameter) u_gap3 = u;  // the floor slows it only closer
       if (done % o.output_every == 0) csv.row({s.time(), z, gap, u, rho_f * u * o.diameter / mu_f});
       // A particle faster than the lattice's sound speed has diverged (the fluid's own monitor
       // checks only every few steps, and the sphere may reach a wall first).
@@ -180,6 +181,9 @@ int run(const Options& o, io::Json summary, MakeCollision make_collision) {
     summary["u_max_over_u_inf"] = u_max / cd.u_inf;
     summary["u_max_error_vs_measured"] = u_max / cd.u_max - 1;
     summary["re_max"] = rho_f * u_max * o.diameter / mu_f;
+    // the speed as the gap to the floor passes 3 d, over the maximum: near 1 if the sphere
+    // reached a terminal velocity before the floor slowed it (-1: never that close)
+    summary["u_at_gap_3d_over_u_max"] = u_gap3 > 0 ? u_gap3 / u_max : -1.0;
   } else {  // no result: what the record held up to the last state the monitor passed
     summary["u_max_before_stop_m_s"] = u_max;
     summary["t_u_max_before_stop_s"] = t_max;

@@ -46,3 +46,20 @@ foreach(eta 0.05 0.01 0.001)
   lbdem_collapse_completes(paper_slab_eta${eta} validation 7200 --scheme paper --viscosity ${eta}
                            --dim 3 --cells-per-diameter 5)
 endforeach()
+
+# The copyable example runs (a bead settles through oil: its speed approaches the terminal one).
+add_test(NAME examples.hello_coupled.runs COMMAND hello_coupled
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(examples.hello_coupled.runs PROPERTIES LABELS unit TIMEOUT 600
+  PASS_REGULAR_EXPRESSION "t = 0.300 s  z = 0.00[0-9]+ m  v = -0.0[5-9][0-9]+ m/s")
+
+# The paper's configuration settles ten Cate et al.'s sphere, case E2 (Re 4.1), to a terminal
+# velocity within 5 % of the measured maximum (~2 min on two cores): validation label.
+if(TARGET settling_sphere)
+  add_test(NAME examples.settling_sphere.paper_e2_terminal
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:settling_sphere>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/settling_paper_e2 "-DARGS=--case;E2;--scheme;paper"
+            -DTOL=0.05 -P ${CMAKE_CURRENT_SOURCE_DIR}/settling_terminal.cmake)
+  set_tests_properties(examples.settling_sphere.paper_e2_terminal PROPERTIES
+    LABELS validation TIMEOUT 3600)
+endif()
