@@ -52,7 +52,8 @@ int run(const Options& o) {
   double m_plain = 0, m_onset = nan, m_every = 0;
   const auto plain = history<dem::VelocityVerlet, D, Normal>(o, m_plain);
   std::vector<double> onset(std::size_t(o.samples), nan);
-  if constexpr (!Normal::is_hertz) onset = history<dem::ShadowOnsetVerlet, D, Normal>(o, m_onset);
+  if constexpr (Normal::exponent == 1)
+    onset = history<dem::ShadowOnsetVerlet, D, Normal>(o, m_onset);
   const auto every = history<dem::ShadowCorrectedVerlet, D, Normal>(o, m_every);
   std::filesystem::create_directories(o.out);
   io::CsvWriter w(std::filesystem::path(o.out) / "energy.csv",
@@ -64,7 +65,7 @@ int run(const Options& o) {
   j["dim"] = D, j["law"] = o.law, j["steps_per_tc"] = o.steps_per_tc;
   j["collisions_per_particle"] = o.collisions;
   j["max_error_velocity_verlet"] = m_plain, j["max_error_shadow_corrected_verlet"] = m_every;
-  if (!Normal::is_hertz) j["max_error_shadow_onset_verlet"] = m_onset;
+  if (Normal::exponent == 1) j["max_error_shadow_onset_verlet"] = m_onset;
   io::write_json(std::filesystem::path(o.out) / "summary.json", j);
   std::cout << "max |dE|/E over " << o.collisions << " collisions/particle at t_c/"
             << o.steps_per_tc << ": velocity_verlet " << m_plain << ", shadow_onset_verlet "

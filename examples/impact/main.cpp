@@ -46,8 +46,7 @@ dem::ImpactResult<double> run(dem::ImpactCase<double> c, const Options& o, doubl
   const double m2 = c.wall ? INFINITY : (c.mass2 ? *c.mass2 : sphere_mass(c.body2.density, c.r2));
   const double meff = c.wall ? m1 : m1 * m2 / (m1 + m2);
   const double reff = c.wall ? c.r1 : c.r1 * c.r2 / (c.r1 + c.r2);
-  const double estar =
-      dem::MaterialTable<double>::mix(c.body1, c.body2, dem::Calibration::linear).e_star;
+  const double estar = dem::Hertz::mix(dem::Hertz::from(c.body1), dem::Hertz::from(c.body2)).e_star;
   const double tc = dem::hertz_contact_time(meff, reff, estar, std::max(vn_rel, 1e-3));
   c.dt = tc / o.steps_per_contact;
   if (o.law == "hooke") {

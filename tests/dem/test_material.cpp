@@ -19,8 +19,9 @@ TEST(DemMaterial, TsujiCalibrationInvertsRestitution) {
   for (double e : {0.1, 0.3, 0.5, 0.7, 0.9, 0.99}) {
     const double a = dem::tsuji_alpha_from_restitution(e);
     EXPECT_NEAR(dem::tsuji_restitution(a), e, 1e-6) << "e = " << e;
-    const double an = dem::tsuji_alpha_from_restitution(e, true);
-    EXPECT_NEAR(dem::tsuji_restitution(an, true), e, 1e-6) << "no attraction, e = " << e;
+    const double an = dem::tsuji_alpha_from_restitution(e, dem::Attraction::clamped);
+    EXPECT_NEAR(dem::tsuji_restitution(an, dem::Attraction::clamped), e, 1e-6)
+        << "no attraction, e = " << e;
     // without the clamp the dashpot also pulls the parting bodies back, so the clamped contact
     // needs a stronger dashpot for the same e
     EXPECT_GT(an, a - 1e-12);
@@ -29,7 +30,9 @@ TEST(DemMaterial, TsujiCalibrationInvertsRestitution) {
 }
 
 TEST(DemMaterial, MixingRules) {
-  dem::MaterialTable<double> t;
+  using law =
+      dem::ContactLaw<dem::Hooke, dem::RestitutionDamping, dem::LinearHistory, dem::NoRolling>;
+  dem::PairTable<law, double> t;
   dem::Material<double> a, b;
   a.stiffness = 100, b.stiffness = 300;
   a.youngs_modulus = 1e9, a.poisson_ratio = 0.25;
@@ -39,21 +42,27 @@ TEST(DemMaterial, MixingRules) {
   t.add(a), t.add(b);
   const auto& ab = t.pair(0, 1);
   const auto& ba = t.pair(1, 0);
-  EXPECT_DOUBLE_EQ(ab.kn, 2 * 100.0 * 300 / 400);
-  EXPECT_DOUBLE_EQ(ab.kn, ba.kn);
-  EXPECT_DOUBLE_EQ(t.pair(0, 0).kn, 100.0);
-  EXPECT_NEAR(ab.e_star, 1.0 / ((1 - 0.0625) / 1e9 + (1 - 0.09) / 3e9), 1e-3);
-  EXPECT_NEAR(ab.restitution, 0.6, 1e-12);
-  EXPECT_NEAR(ab.friction, 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(ab.normal.kn, 2 * 100.0 * 300 / 400);
+  EXPECT_DOUBLE_EQ(ab.normal.kn, ba.normal.kn);
+  EXPECT_EQ(t.pair(0, 0).normal.kn, 100.0);
+  EXPECT_NEAR(ab.damping.restitution, 0.6, 1e-12);
+  EXPECT_NEAR(ab.tangential.friction, 0.4, 1e-12);
+  // Hertz and Mindlin moduli
+  using hertz = dem::ContactLaw<dem::Hertz, dem::TsujiDamping, dem::Mindlin, dem::NoRolling>;
+  dem::PairTable<hertz, double> h;
+  h.add(a), h.add(b);
+  EXPECT_NEAR(h.pair(0, 1).normal.e_star, 1.0 / ((1 - 0.0625) / 1e9 + (1 - 0.09) / 3e9), 1e-3);
+  EXPECT_NEAR(h.pair(0, 1).tangential.g_star,
+              1.0 / (2 * (2 - 0.25) * (1 + 0.25) / 1e9 + 2 * (2 - 0.3) * (1 + 0.3) / 3e9), 1e-3);
   // a rigid wall (E = inf) leaves only the particle's compliance
   dem::Material<double> rigid;
   rigid.youngs_modulus = std::numeric_limits<double>::infinity();
-  t.add(rigid);
-  EXPECT_NEAR(t.pair(0, 2).e_star, 1e9 / (1 - 0.0625), 1e-3);
+  h.add(rigid);
+  EXPECT_NEAR(h.pair(0, 2).normal.e_star, 1e9 / (1 - 0.0625), 1e-3);
 }
 
 TEST(DemMaterial, BadInputIsRefusedWithRange) {
-  dem::MaterialTable<double> t;
+  dem::PairTable<dem::PaperLaw, double> t;
   auto expect_msg = [&](dem::Material<double> m, const char* what) {
     try {
       t.add(m);
@@ -63,6 +72,7 @@ TEST(DemMaterial, BadInputIsRefusedWithRange) {
     }
   };
   dem::Material<double> m;
+  m.stiffness = 1;
   m.restitution = 0;
   expect_msg(m, "restitution = 0 must be in (0, 1]");
   m.restitution = 1.2;

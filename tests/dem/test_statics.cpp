@@ -52,7 +52,7 @@ double collision_energy_error(const std::vector<std::array<double, 2 * D + 1>>& 
   s.settings.warn_small_step = false;
   s.initialize();
   const auto lim = s.step_limits();
-  const double dt = Normal::is_hertz ? lim.contact_time / 10 : lim.contact_time / 50;
+  const double dt = Normal::exponent != 1 ? lim.contact_time / 10 : lim.contact_time / 50;
   const double e0 = s.kinetic_energy();
   const auto momentum = [&] {
     V p = V::Zero();

@@ -57,7 +57,7 @@ double elastic_gas_energy(double steps_per_tc, double collisions, Probe&& probe)
   s.settings.warn_small_step = false;
   s.initialize();
   double tc = s.step_limits().contact_time;
-  if constexpr (Normal::is_hertz) {
+  if constexpr (Normal::exponent != 1) {  // Hertz: the contact time at unit speed
     const double e_star = m.youngs_modulus / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
     const double m_eff = 0.5, r_eff = 0.25;
     tc = 2.868 * std::pow(m_eff * m_eff / (r_eff * e_star * e_star), 0.2);

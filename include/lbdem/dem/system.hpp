@@ -35,12 +35,14 @@
 #include "lbdem/core/error.hpp"
 #include "lbdem/core/parallel.hpp"
 #include "lbdem/core/types.hpp"
+#include "lbdem/dem/contact_history.hpp"
 #include "lbdem/dem/contact_law.hpp"
 #include "lbdem/dem/contact_view.hpp"
 #include "lbdem/dem/domain.hpp"
 #include "lbdem/dem/integrator.hpp"
 #include "lbdem/dem/material.hpp"
 #include "lbdem/dem/neighbor_list.hpp"
+#include "lbdem/dem/pair_table.hpp"
 #include "lbdem/dem/particles.hpp"
 #include "lbdem/dem/time_step.hpp"
 #include "lbdem/dem/wall.hpp"
@@ -80,7 +82,10 @@ template <Real T>
 struct StepLimits {
   T contact_time = std::numeric_limits<T>::infinity();  ///< t_c (Hooke) or T_R (Hertz)
   T stable_step = std::numeric_limits<T>::infinity();   ///< Δt above this is refused
-  std::string where;                                    ///< which pair sets the limit
+  T advised_step = std::numeric_limits<T>::infinity();  ///< Δt above this warns
+  std::string rule;        ///< how advised_step follows from contact_time, e.g. "t_c/20"
+  std::string resolution;  ///< what a larger step loses, e.g. "20 steps"
+  std::string where;       ///< which pair sets the limit
 };
 
 /// The start of the cause of a run stopped by the overlap guard (System::settings.max_overlap).
@@ -105,6 +110,7 @@ class System {
   using Integrator = integrator_of<M>;
   using vec = Vec<T, D>;
   using ang = Ang<T, D>;
+  using History = ContactHistories<Law, T, D>;
 
   static_assert(IntegratorPolicy<Integrator>,
                 "lbdem::dem::System<M>: M::integrator must be an integration policy with "
@@ -115,9 +121,8 @@ class System {
                 "lbdem::dem::ShadowCorrectedVerlet / ShadowOnsetVerlet correct the energy of "
                 "elastic contacts: the damping slot must be NoDamping (with a dashpot the energy "
                 "is not conserved anyway; use dem::VelocityVerlet)");
-  static_assert(!shadow_ || Integrator::every_contact_step ||
-                    std::same_as<typename Law::normal, Hooke>,
-                "lbdem::dem::ShadowOnsetVerlet removes the Hooke force's kink at onset and exit; "
+  static_assert(!shadow_ || Integrator::every_contact_step || Law::normal::exponent == 1,
+                "lbdem::dem::ShadowOnsetVerlet removes a linear spring's kink at onset and exit; "
                 "a Hertz contact's energy error is spread over the whole contact: use "
                 "dem::ShadowCorrectedVerlet");
 
@@ -126,18 +131,19 @@ class System {
   T fluid_density = T(0);  ///< buoyancy: gravity acts on (m − ρ_f V)
   Settings<T> settings;
 
-  explicit System(const Domain<T, D>& domain)
-      : domain_(domain), materials_(calibration_of<typename Law::damping>()) {
-    domain_.validate();
-  }
+  explicit System(const Domain<T, D>& domain) : domain_(domain) { domain_.validate(); }
 
   // ------------------------------------------------------------------ set-up
-  int add_material(const Material<T>& m) {
-    Law::check(m, materials_.size());
-    return materials_.add(m);
-  }
+  /// The law's own material: density and one parameter block per slot.
+  using material_type = MaterialOf<Law, T>;
+  /// Adds a material and returns its id: a flat dem::Material (read by every built-in slot) or
+  /// the law's material_type.
+  int add_material(const Material<T>& m) { return materials_.add(m); }
+  int add_material(const material_type& m) { return materials_.add(m); }
+  /// Replaces the mixed parameters of pair (a, b) by those of `m` paired with itself.
   void set_pair(int a, int b, const Material<T>& m) { materials_.set_pair(a, b, m); }
-  [[nodiscard]] const MaterialTable<T>& materials() const { return materials_; }
+  void set_pair(int a, int b, const material_type& m) { materials_.set_pair(a, b, m); }
+  [[nodiscard]] const PairTable<Law, T>& materials() const { return materials_; }
 
   /// Adds a particle with mass from the material density.
   index_t add_particle(const vec& x, const vec& v, T radius, int material) {
@@ -167,7 +173,7 @@ class System {
     if (removed == 0) return 0;
     particles.compact(keep);
     list_ = NeighborList<T, D>{};
-    ht_.clear(), hr_.clear(), pair_force_.clear(), touching_.clear();
+    hist_.clear(), pair_force_.clear(), touching_.clear();
     shadow_events_.clear();
     ready_ = false;
     return removed;
@@ -226,8 +232,7 @@ class System {
     const std::size_t nw = walls_.size();
     wall_force_.assign(std::size_t(n) * nw, vec::Zero());
     wall_touching_.assign(std::size_t(n) * nw, 0);
-    if constexpr (Law::tangential_history) wall_ht_.assign(std::size_t(n) * nw, vec::Zero());
-    if constexpr (Law::rolling_history) wall_hr_.assign(std::size_t(n) * nw, vec::Zero());
+    wall_hist_.assign(std::size_t(n) * nw);
     rebuild();
     if (step_ == 0) check_start_overlaps();
     reset_forces();
@@ -282,52 +287,47 @@ class System {
     std::vector<char> wall_mat(std::size_t(nm), 0);
     for (const auto& w : walls_) wall_mat[std::size_t(w.material)] = 1;
     for (int a = 0; a < nm; ++a) {
-      if (!std::isfinite(mmin[std::size_t(a)])) continue;
-      if constexpr (Law::normal::is_hertz) {
-        const auto& m = materials_.material(a);
-        const T tr =
-            rayleigh_time(rmin[std::size_t(a)], m.density, m.youngs_modulus, m.poisson_ratio);
-        if (tr < lim.contact_time) {
-          lim.contact_time = lim.stable_step = tr;
-          lim.where = message("Rayleigh time of material ", a, " (R = ", rmin[std::size_t(a)], ")");
+      const auto sa = std::size_t(a);
+      if (!std::isfinite(mmin[sa])) continue;
+      for (int b = 0; b < nm; ++b) {
+        const auto sb = std::size_t(b);
+        const bool wall = wall_mat[sb] != 0;
+        const bool part = std::isfinite(mmin[sb]);
+        if (!wall && !part) continue;
+        StepScale<T> sc;
+        sc.m_eff = mmin[sa];  // against a wall
+        sc.r_eff = rmin[sa];
+        if (part) {
+          const T pair_m = mmin[sa] * mmin[sb] / (mmin[sa] + mmin[sb]);
+          sc.m_eff = wall ? std::min(sc.m_eff, pair_m) : pair_m;
+          const T pair_r = rmin[sa] * rmin[sb] / (rmin[sa] + rmin[sb]);
+          sc.r_eff = wall ? std::min(sc.r_eff, pair_r) : pair_r;
         }
-      } else {
-        for (int b = 0; b < nm; ++b) {
-          const bool wall = wall_mat[std::size_t(b)] != 0;
-          const bool part = std::isfinite(mmin[std::size_t(b)]);
-          if (!wall && !part) continue;
-          const auto& p = materials_.pair(a, b);
-          T meff = mmin[std::size_t(a)];  // against a wall
-          if (part && !wall)
-            meff = mmin[std::size_t(a)] * mmin[std::size_t(b)] /
-                   (mmin[std::size_t(a)] + mmin[std::size_t(b)]);
-          if (part && wall)
-            meff = std::min(meff, mmin[std::size_t(a)] * mmin[std::size_t(b)] /
-                                      (mmin[std::size_t(a)] + mmin[std::size_t(b)]));
-          const T tc = hooke_contact_time(p.kn, p.zeta, meff);
-          if (tc < lim.contact_time) {
-            lim.contact_time = tc;
-            lim.stable_step = hooke_stable_step(p.kn, p.zeta, meff);
-            lim.where = message("materials ", a, "-", b, " (k_n = ", p.kn, ", zeta = ", p.zeta,
-                                ", m_eff = ", meff, ")");
-          }
+        sc.density = materials_.material(a).density;
+        sc.radius = rmin[sa];
+        auto l = Law::step_limit(materials_.pair(a, b), materials_.material(a), sc);
+        if (l.contact_time < lim.contact_time) {
+          lim.contact_time = l.contact_time;
+          lim.stable_step = l.stable_step;
+          lim.advised_step = l.advised_step;
+          lim.rule = std::move(l.rule), lim.resolution = std::move(l.resolution);
+          lim.where = message("materials ", a, "-", b, " (", l.detail, ")");
         }
       }
     }
     return lim;
   }
 
-  /// Refuses Δt above the stable limit; warns above t_c / 20 (Hooke) or T_R / 5 (Hertz).
+  /// Refuses Δt above the stable limit; warns above the normal slot's advised step (t_c/20 for
+  /// Hooke, T_R/5 for Hertz).
   void check_time_step(T dt) {
     require(dt > 0 && std::isfinite(dt), "time step dt = ", dt, " must be finite and > 0");
     const auto lim = step_limits();
     require(dt <= lim.stable_step, "time step dt = ", dt, " exceeds the stable limit ",
             lim.stable_step, " set by ", lim.where, "; allowed range (0, ", lim.stable_step, "]");
-    const T advised = Law::normal::is_hertz ? lim.contact_time / 5 : lim.contact_time / 20;
-    if (settings.warn_small_step && dt > advised) {
-      warn(message("time step dt = ", dt, " is above ", Law::normal::is_hertz ? "T_R/5" : "t_c/20",
-                   " = ", advised, " (", lim.where, "); contacts are resolved by fewer than ",
-                   Law::normal::is_hertz ? "5 steps per Rayleigh time" : "20 steps"));
+    if (settings.warn_small_step && dt > lim.advised_step) {
+      warn(message("time step dt = ", dt, " is above ", lim.rule, " = ", lim.advised_step, " (",
+                   lim.where, "); contacts are resolved by fewer than ", lim.resolution));
     }
     checked_dt_ = dt;
   }
@@ -377,7 +377,7 @@ class System {
           c.wall >= 0 ? walls_[std::size_t(c.wall)].material : particles.material[std::size_t(c.j)];
       const T ri = radius(c.i);
       const T reff = c.wall >= 0 ? ri : ri * radius(c.j) / (ri + radius(c.j));
-      e += Law::normal::energy(materials_.pair(mi, mj), c.overlap, reff);
+      e += Law::normal::energy(materials_.pair(mi, mj).normal, c.overlap, reff);
     });
     return e;
   }
@@ -629,19 +629,16 @@ class System {
         [&](index_t count) {
           next_touching_.assign(std::size_t(count), 0);
           next_pf_.assign(std::size_t(count), vec::Zero());
-          if constexpr (Law::tangential_history) next_ht_.assign(std::size_t(count), vec::Zero());
-          if constexpr (Law::rolling_history) next_hr_.assign(std::size_t(count), vec::Zero());
+          next_hist_.assign(std::size_t(count));
         },
         [&](index_t a, index_t b) {
           next_touching_[std::size_t(b)] = touching_[std::size_t(a)];
           next_pf_[std::size_t(b)] = pair_force_[std::size_t(a)];
-          if constexpr (Law::tangential_history) next_ht_[std::size_t(b)] = ht_[std::size_t(a)];
-          if constexpr (Law::rolling_history) next_hr_[std::size_t(b)] = hr_[std::size_t(a)];
+          next_hist_.carry(hist_, std::size_t(a), std::size_t(b));
         });
     pair_force_.swap(next_pf_);
     touching_.swap(next_touching_);
-    ht_.swap(next_ht_);
-    hr_.swap(next_hr_);
+    hist_.swap(next_hist_);
     bandwidth_ = 0;
     for (index_t i = 0; i < n; ++i)
       if (list_.start[std::size_t(i + 1)] > list_.start[std::size_t(i)])
@@ -649,8 +646,6 @@ class System {
                               list_.partner[std::size_t(list_.start[std::size_t(i + 1)] - 1)] - i);
     const auto np = std::size_t(list_.pair_count());
     torque_i_.assign(np, ang::Zero()), torque_j_.assign(np, ang::Zero());
-    if constexpr (!Law::tangential_history) ht_.resize(np);  // unused scratch
-    if constexpr (!Law::rolling_history) hr_.resize(np);
     neighbor_seconds_ +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - clock0).count();
   }
@@ -667,7 +662,10 @@ class System {
     const int* material;
     const index_t *start, *partner, *tstart, *tpair;
     std::uint8_t* touching;
-    vec *pf, *ht, *hr;
+    vec* pf;
+    typename History::tangential_type* ht;
+    typename History::rolling_type* hr;
+    typename History::twisting_type* hw;
     ang *ti, *tj;
   };
   Arrays arrays() {
@@ -687,7 +685,8 @@ class System {
     a.start = list_.start.data(), a.partner = list_.partner.data();
     a.tstart = list_.tstart.data(), a.tpair = list_.tpair.data();
     a.touching = touching_.data(), a.pf = pair_force_.data();
-    a.ht = ht_.data(), a.hr = hr_.data(), a.ti = torque_i_.data(), a.tj = torque_j_.data();
+    a.ht = hist_.tangential.data(), a.hr = hist_.rolling.data(), a.hw = hist_.twisting.data();
+    a.ti = torque_i_.data(), a.tj = torque_j_.data();
     return a;
   }
 
@@ -708,8 +707,13 @@ class System {
     a.touching[sk] = 0;
     a.pf[sk].setZero();
     a.ti[sk].setZero(), a.tj[sk].setZero();
-    if constexpr (Law::tangential_history) a.ht[sk].setZero();
-    if constexpr (Law::rolling_history) a.hr[sk].setZero();
+    clear_history_at(a, sk);
+  }
+
+  static void clear_history_at(const Arrays a, std::size_t sk) {
+    if constexpr (keeps_history<typename Law::tangential, T, D>) detail::clear_history(a.ht[sk]);
+    if constexpr (keeps_history<typename Law::rolling, T, D>) detail::clear_history(a.hr[sk]);
+    if constexpr (keeps_history<typename Law::twisting, T, D>) detail::clear_history(a.hw[sk]);
   }
 
   /// Pair k = (i, j) in contact: its force on i (also stored in pf[k]) and the torques on i, j.
@@ -728,7 +732,10 @@ class System {
     ContactKinematics<T, D> c;
     c.n = dx / dist;
     c.delta = rs - dist;
-    const T ai = ri - T(0.5) * c.delta, aj = rj - T(0.5) * c.delta;
+    // lever arms: the contact point, or the full radii (LeverArm::radius)
+    T ai = ri, aj = rj;
+    if constexpr (Law::lever_arm == LeverArm::contact_point)
+      ai = ri - T(0.5) * c.delta, aj = rj - T(0.5) * c.delta;
     c.r_eff = ri * rj / rs;
     // A fixed body (inverse mass 0) is a wall to its partner: m_eff is the partner's mass.
     const T mi = a.mass[si], mj = a.mass[sj];
@@ -737,15 +744,16 @@ class System {
     c.w_rel = wi - wj;
     c.dt = dt;
     const auto& pp = materials_.pair(a.material[si], a.material[sj]);
-    const auto res = Law::evaluate(pp, c, a.ht[sk], a.hr[sk]);
+    const auto res = Law::evaluate(pp, c, detail::history_at(a.ht, sk),
+                                   detail::history_at(a.hr, sk), detail::history_at(a.hw, sk));
     if constexpr (shadow_)
       if (Integrator::every_contact_step || onset)
         shadow_pair_event(a, si, sj, dx, pp, c.r_eff, dt);
     fij = res.fn * c.n + res.ft;
     a.pf[sk] = fij;
     const ang tf = cross<T, D>(c.n, res.ft);
-    tqi = -ai * tf + res.t_roll;
-    tqj = -aj * tf - res.t_roll;
+    tqi = -ai * tf + res.couple;
+    tqj = -aj * tf - res.couple;
   }
 
   /// Forces and torques of all contacts added to F, M (which hold gravity and the external
@@ -980,10 +988,10 @@ class System {
     T de;
   };
   /// The elastic normal force on body i (along +n) and the stored energy at overlap delta.
-  static T shadow_elastic(const PairParams<T>& p, T delta, T r_eff, T& fn) {
+  static T shadow_elastic(const PairOf<Law, T>& p, T delta, T r_eff, T& fn) {
     if (!(delta > 0)) return fn = T(0);
-    fn = Law::normal::force(p, delta, r_eff);
-    return Law::normal::energy(p, delta, r_eff);
+    fn = Law::normal::force(p.normal, delta, r_eff).force;
+    return Law::normal::energy(p.normal, delta, r_eff);
   }
   /// Pair (i, j) at separation r' = dx (x_i − x_j) now, r = r' − Δt (v_i − v_j)_{n+1/2} at the
   /// last step (exact: the drift is x += Δt v_{n+1/2}). Velocity Verlet changes the shadow
@@ -992,7 +1000,7 @@ class System {
   /// the radial (1D) error V(δ') − V(δ) − ½ (δ' − δ)(f(δ) + f(δ')) = ½ k δ δ' for Hooke, whose
   /// interior steps then sum to ~0 over a binary collision (the vector form's would not).
   void shadow_pair_event(const Arrays a, std::size_t si, std::size_t sj, const vec& dx,
-                         const PairParams<T>& p, T r_eff, T dt) {
+                         const PairOf<Law, T>& p, T r_eff, T dt) {
     vec dv;
     for (int d = 0; d < D; ++d) dv[d] = a.v[std::size_t(d)][si] - a.v[std::size_t(d)][sj];
     const T rs = a.radius[si] + a.radius[sj];
@@ -1052,8 +1060,7 @@ class System {
   void end_wall_contact(std::size_t slot) {
     wall_touching_[slot] = 0;
     wall_force_[slot].setZero();
-    if constexpr (Law::tangential_history) wall_ht_[slot].setZero();
-    if constexpr (Law::rolling_history) wall_hr_[slot].setZero();
+    wall_hist_.clear(slot);
   }
 
   /// Contact of particle i (at x, signed distance dist to the wall plane, |dist| < R_i) with
@@ -1075,31 +1082,35 @@ class System {
     c.r_eff = particles.radius[si];
     c.m_eff = particles.mass[si];
     const ang wi = particles.omega(i);
-    c.v_rel = particles.velocity(i) - wl.velocity - cross<T, D>(ang(dist * wi), c.n);
+    // lever arm: the distance to the plane, or the full radius (LeverArm::radius)
+    const T arm = Law::lever_arm == LeverArm::radius ? c.r_eff : dist;
+    c.v_rel = particles.velocity(i) - wl.velocity - cross<T, D>(ang(arm * wi), c.n);
     c.w_rel = wi;
     c.dt = dt;
-    vec dummy_t = vec::Zero(), dummy_r = vec::Zero();
-    vec& ht = Law::tangential_history ? wall_ht_[slot] : dummy_t;
-    vec& hr = Law::rolling_history ? wall_hr_[slot] : dummy_r;
-    const auto res = Law::evaluate(materials_.pair(particles.material[si], wl.material), c, ht, hr);
+    const auto res = Law::evaluate(materials_.pair(particles.material[si], wl.material), c,
+                                   detail::history_at(wall_hist_.tangential.data(), slot),
+                                   detail::history_at(wall_hist_.rolling.data(), slot),
+                                   detail::history_at(wall_hist_.twisting.data(), slot));
     if constexpr (shadow_)
       if (Integrator::every_contact_step || onset) shadow_wall_event(si, w, c.delta, dt);
     const vec f = res.fn * c.n + res.ft;
     wall_force_[slot] = f;
     F += f;
-    Tq += -dist * cross<T, D>(c.n, res.ft) + res.t_roll;
+    Tq += -arm * cross<T, D>(c.n, res.ft) + res.couple;
   }
 
   Domain<T, D> domain_;
-  MaterialTable<T> materials_;
+  PairTable<Law, T> materials_;
   std::vector<Wall<T, D>> walls_;
   NeighborList<T, D> list_;
   std::array<SoaArray<T>, D> x_ref_;
   // per-pair and per-wall-contact state, staggered like the particle arrays
-  SoaArray<vec> pair_force_, next_pf_, ht_, hr_, next_ht_, next_hr_;
+  SoaArray<vec> pair_force_, next_pf_;
+  History hist_, next_hist_;
   SoaArray<ang> torque_i_, torque_j_;
   SoaArray<std::uint8_t> touching_, next_touching_;  ///< pair in contact at the last step
-  SoaArray<vec> wall_force_, wall_ht_, wall_hr_;
+  SoaArray<vec> wall_force_;
+  History wall_hist_;
   SoaArray<std::uint8_t> wall_touching_;
   std::vector<ShadowEvent> shadow_events_, shadow_carry_;  ///< this step's defects (shadow_)
   T skin_ = 0;
