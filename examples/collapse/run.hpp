@@ -21,6 +21,7 @@
 #include "lbdem/io/vtk.hpp"
 #include "lbdem/lattice.hpp"
 #include "lbdem/lbm.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 #include "lbdem/solver.hpp"
 #include "lbdem/units.hpp"
 

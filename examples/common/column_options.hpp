@@ -1,7 +1,7 @@
 #pragma once
 // Command-line flags of the column-collapse scene, shared by the dry and the submerged drivers so
 // that the same flag means the same thing in both.
-#include "lbdem/dem/column_collapse.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 #include "lbdem/io/cli.hpp"
 
 namespace lbdem::examples {

@@ -20,6 +20,7 @@
 #include "lbdem/io/csv.hpp"
 #include "lbdem/io/json.hpp"
 #include "lbdem/io/vtk.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 
 namespace dem = lbdem::dem;
 namespace io = lbdem::io;

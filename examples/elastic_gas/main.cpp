@@ -1,4 +1,4 @@
-// Energy of the elastic frictionless gas (dem/elastic_gas.hpp) under plain velocity Verlet and
+// Energy of the elastic frictionless gas (scenes/elastic_gas.hpp) under plain velocity Verlet and
 // the two shadow-energy corrections (dem/integrator.hpp). Writes energy.csv: the running maximum
 // of |E − E0|/E0 at contact-free instants against collisions per particle, one column per
 // integrator, and summary.json; plot with scripts/dem/plot_gas_energy.py.
@@ -16,6 +16,7 @@
 #include "lbdem/io/cli.hpp"
 #include "lbdem/io/csv.hpp"
 #include "lbdem/io/json.hpp"
+#include "lbdem/scenes/elastic_gas.hpp"
 
 namespace dem = lbdem::dem;
 namespace io = lbdem::io;

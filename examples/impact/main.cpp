@@ -15,6 +15,7 @@
 #include "lbdem/io/cli.hpp"
 #include "lbdem/io/csv.hpp"
 #include "lbdem/io/json.hpp"
+#include "lbdem/scenes/two_body_impact.hpp"
 
 namespace dem = lbdem::dem;
 namespace io = lbdem::io;

@@ -1,14 +1,12 @@
 #pragma once
 // lbdem::dem — discrete elements: particles (SoA), materials, contact laws, walls, neighbour
-// list, velocity-Verlet integrator, guards, contact export and packing generation.
-#include "lbdem/dem/column_collapse.hpp"
+// list, velocity-Verlet integrator, guards, contact export and packing generation. The scenes
+// built on it (column collapse, two-body impacts, the elastic gas) are in lbdem/scenes.hpp.
 #include "lbdem/dem/contact_history.hpp"
 #include "lbdem/dem/contact_law.hpp"
 #include "lbdem/dem/contact_view.hpp"
 #include "lbdem/dem/domain.hpp"
-#include "lbdem/dem/elastic_gas.hpp"
 #include "lbdem/dem/guards.hpp"
-#include "lbdem/dem/impact.hpp"
 #include "lbdem/dem/integrator.hpp"
 #include "lbdem/dem/material.hpp"
 #include "lbdem/dem/model.hpp"

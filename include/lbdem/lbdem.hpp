@@ -8,5 +8,6 @@
 #include "lbdem/io.hpp"
 #include "lbdem/lattice.hpp"
 #include "lbdem/lbm.hpp"
+#include "lbdem/scenes.hpp"
 #include "lbdem/solver.hpp"
 #include "lbdem/units.hpp"

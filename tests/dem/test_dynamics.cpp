@@ -11,6 +11,7 @@
 
 #include "lbdem/core/parallel.hpp"
 #include "lbdem/dem.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 
 namespace dem = lbdem::dem;
 using V2 = lbdem::Vec<double, 2>;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "lbdem/dem.hpp"
+#include "lbdem/scenes/two_body_impact.hpp"
 
 namespace dem = lbdem::dem;
 using V3 = lbdem::Vec<double, 3>;

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "elastic_gas.hpp"
+#include "../support/elastic_gas_energy.hpp"
 #include "lbdem/dem.hpp"
 
 namespace dem = lbdem::dem;

@@ -7,8 +7,9 @@
 #include <random>
 #include <vector>
 
-#include "elastic_gas.hpp"
+#include "../support/elastic_gas_energy.hpp"
 #include "lbdem/dem.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 
 namespace dem = lbdem::dem;
 using V2 = lbdem::Vec<double, 2>;

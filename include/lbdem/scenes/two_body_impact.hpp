@@ -2,6 +2,7 @@
 // Two-body impact harness (Chung & Ooi 2011 style): a sphere against a sphere or a flat wall,
 // started just touching, run until the bodies separate. Used by the tests and examples/impact.
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -31,9 +32,10 @@ struct ImpactResult {
   std::vector<T> t, overlap, force;  ///< time series (if ImpactCase::record)
 };
 
-/// Body 1 sits above body 2 (centres on the z axis), touching at z = 0.
-template <class Law, Real T>
-ImpactResult<T> run_impact(const ImpactCase<T>& c) {
+/// Body 1 sits above body 2 (centres on the z axis), touching at z = 0; the bodies' materials
+/// are m1 and m2 (flat dem::Material or the law's MaterialOf<Law, T>), c.body1 and c.body2 unused.
+template <class Law, Real T, class Material1, class Material2>
+ImpactResult<T> run_impact(const ImpactCase<T>& c, const Material1& m1, const Material2& m2) {
   using Sys = System<Model<T, 3, Law>>;
   const T span = 4 * (c.r1 + c.r2) + 1;
   Domain<T, 3> dom;
@@ -42,8 +44,8 @@ ImpactResult<T> run_impact(const ImpactCase<T>& c) {
   Sys s(dom);
   s.settings.check_interval = 0;
   s.settings.warn_small_step = false;
-  const int a = s.add_material(c.body1);
-  const int b = s.add_material(c.body2);
+  const int a = s.add_material(m1);
+  const int b = s.add_material(m2);
   s.add_particle(Vec<T, 3>(0, 0, c.r1), c.v1, c.r1, a);
   s.particles.set_omega(0, c.w1);
   if (c.wall) {
@@ -94,6 +96,12 @@ ImpactResult<T> run_impact(const ImpactCase<T>& c) {
     r.m2 = r.i2 = std::numeric_limits<T>::infinity();
   }
   return r;
+}
+
+/// The same with the case's flat materials c.body1 and c.body2.
+template <class Law, Real T>
+ImpactResult<T> run_impact(const ImpactCase<T>& c) {
+  return run_impact<Law>(c, c.body1, c.body2);
 }
 
 }  // namespace lbdem::dem

@@ -1,7 +1,7 @@
 #pragma once
 // The elastic frictionless gas shared by the fast energy tests and their long validations
-// (the scene: include/lbdem/dem/elastic_gas.hpp).
-#include "lbdem/dem.hpp"
+// (the scene: include/lbdem/scenes/elastic_gas.hpp).
+#include "lbdem/scenes/elastic_gas.hpp"
 
 namespace lbdem_dem_test {
 
