@@ -8,6 +8,7 @@
 #include "lbdem/dem/domain.hpp"
 #include "lbdem/dem/guards.hpp"
 #include "lbdem/dem/integrator.hpp"
+#include "lbdem/dem/lammps_laws.hpp"
 #include "lbdem/dem/material.hpp"
 #include "lbdem/dem/model.hpp"
 #include "lbdem/dem/neighbor_list.hpp"

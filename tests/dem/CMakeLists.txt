@@ -1,6 +1,29 @@
 # DEM tests. Fast suite: dem_tests (CI). Long validations: dem_validation (ctest -L validation).
-lbdem_add_test(dem_tests SOURCES test_material.cpp test_system.cpp test_impact.cpp test_dynamics.cpp test_statics.cpp)
+lbdem_add_test(dem_tests SOURCES test_material.cpp test_system.cpp test_impact.cpp test_dynamics.cpp
+               test_statics.cpp test_lammps_laws.cpp test_slots.cpp)
 lbdem_add_test(dem_validation SOURCES test_validation.cpp LABELS validation)
+
+# Compile-fail checks: the sentence a user sees for a slot that does not meet its contract.
+get_target_property(_dem_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(_dem_compile_fail
+  "normal_without_force|first \\(normal\\) slot must compute the elastic force"
+  "damping_without_coefficient|second \\(damping\\) slot must give the dashpot"
+  "tangential_without_force|third \\(tangential\\) slot must give the force"
+  "rolling_wrong_torque|fourth \\(rolling\\) slot must give the couple"
+  "twisting_without_torque|fifth \\(twisting\\) slot must give the couple"
+  "rolling_without_parameters|every slot must declare its parameters"
+  "tsuji_with_hooke|TsujiDamping is calibrated for a Hertzian"
+  "flat_material_for_own_slot|a slot of this law has no `static params<T> from")
+foreach(_entry ${_dem_compile_fail})
+  string(REPLACE "|" ";" _parts "${_entry}")
+  list(GET _parts 0 _case)
+  list(GET _parts 1 _regex)
+  add_test(NAME dem.compile_fail.${_case}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
+            -isystem ${_dem_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${_case}.cpp)
+  set_tests_properties(dem.compile_fail.${_case} PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "${_regex}")
+endforeach()
 
 # Drivers: --help works, a bad flag is a clear error, and a tiny run completes.
 if(LBDEM_BUILD_EXAMPLES)
