@@ -22,7 +22,7 @@
 
 namespace dem = lbdem::dem;
 using V3 = lbdem::Vec<double, 3>;
-using Sys = dem::System<dem::Model<double, 3, dem::paper_law>>;
+using Sys = dem::System<dem::Model<double, 3, dem::PaperLaw>>;
 
 namespace {
 double liggghts_hooke_kn(double d, double rho) {

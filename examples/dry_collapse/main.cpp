@@ -179,6 +179,6 @@ int main(int argc, char** argv) {
         dem::ContactLaw<dem::Hooke, dem::RestitutionDamping, dem::LinearHistory, dem::SDSRolling>;
     if (c.rolling_friction > 0)
       return r.dim == 2 ? simulate<2, rolling>(c, r) : simulate<3, rolling>(c, r);
-    return r.dim == 2 ? simulate<2, dem::paper_law>(c, r) : simulate<3, dem::paper_law>(c, r);
+    return r.dim == 2 ? simulate<2, dem::PaperLaw>(c, r) : simulate<3, dem::PaperLaw>(c, r);
   });
 }

@@ -60,7 +60,7 @@ dem::ImpactResult<double> run(dem::ImpactCase<double> c, const Options& o, doubl
         dem::ContactLaw<dem::Hooke, dem::RestitutionDamping, dem::LinearHistory, dem::NoRolling>>(
         c);
   }
-  return dem::run_impact<dem::hertz_mindlin>(c);
+  return dem::run_impact<dem::HertzMindlin>(c);
 }
 
 io::Json normal_elastic(int test, const Options& o) {

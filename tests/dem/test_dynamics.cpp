@@ -31,7 +31,7 @@ dem::Material<double> grain(double k, double e, double mu) {
 TEST(DemDynamics, ConstantExternalForceAndBuoyancyAreExact) {
   dem::Domain<double, 3> d;
   d.lo = V3::Constant(-10), d.hi = V3::Constant(10);
-  dem::System<dem::Model<double, 3, dem::paper_law>> s(d);
+  dem::System<dem::Model<double, 3, dem::PaperLaw>> s(d);
   const int m = s.add_material(grain(1e4, 0.5, 0.3));
   s.add_particle(V3::Zero(), V3(1, 0, 0), 0.01, m);
   s.gravity = V3(0, 0, -9.81);
@@ -53,7 +53,7 @@ TEST(DemDynamics, HistorySurvivesListRebuilds) {
     dem::Domain<double, 2> d;
     d.lo = V2(0, 0), d.hi = V2(0.2, 0.2);
     d.periodic = {true, false};
-    dem::System<dem::Model<double, 2, dem::paper_law>> s(d);
+    dem::System<dem::Model<double, 2, dem::PaperLaw>> s(d);
     const int m = s.add_material(grain(1e6, 0.5, 0.5));
     dem::Wall<double, 2> floor;
     floor.normal = V2(0, 1);
@@ -87,7 +87,7 @@ static void expect_thread_independent(bool shuffled) {
     dem::Domain<double, 3> d;
     d.lo = V3::Zero(), d.hi = V3(0.3, 0.3, 0.6);
     d.periodic = {true, true, false};
-    dem::System<dem::Model<double, 3, dem::paper_law>> s(d);
+    dem::System<dem::Model<double, 3, dem::PaperLaw>> s(d);
     const int m = s.add_material(grain(1e3, 0.5, 0.5));
     dem::Wall<double, 3> floor;
     floor.normal = V3::UnitZ(), floor.material = m;
@@ -130,7 +130,7 @@ TEST(DemDynamics, ThreadCountDoesNotChangeResultsShuffled) { expect_thread_indep
 TEST(DemDynamics, LiftedGateReleasesAtTheRightTime) {
   dem::Domain<double, 3> d;
   d.lo = V3::Constant(-1), d.hi = V3::Constant(1);
-  dem::System<dem::Model<double, 3, dem::paper_law>> s(d);
+  dem::System<dem::Model<double, 3, dem::PaperLaw>> s(d);
   const int m = s.add_material(grain(1e4, 0.5, 0.0));
   dem::Wall<double, 3> gate;
   gate.point = V3(0.01, 0, -0.05);  // bottom edge at z = -0.05
@@ -153,7 +153,7 @@ TEST(DemDynamics, LiftedGateReleasesAtTheRightTime) {
   const double a = 1e-2 / s.particles.mass[0];
   EXPECT_NEAR(released, 0.1 + std::sqrt(2 * 0.001 / a), 2e-4);
   // removed at once: no contact, at once
-  dem::System<dem::Model<double, 3, dem::paper_law>> s2(d);
+  dem::System<dem::Model<double, 3, dem::PaperLaw>> s2(d);
   const int m2 = s2.add_material(grain(1e4, 0.5, 0.0));
   gate.velocity.setZero(), gate.edge.setZero(), gate.material = m2;
   const int g2 = s2.add_wall(gate);
@@ -204,7 +204,7 @@ TEST(DemDynamics, FixedGrainIsAWallToItsPartner) {
   for (const bool fixed_first : {true, false}) {
     dem::Domain<double, 3> d;
     d.lo = V3::Constant(-1), d.hi = V3::Constant(1);
-    dem::System<dem::Model<double, 3, dem::paper_law>> s(d);
+    dem::System<dem::Model<double, 3, dem::PaperLaw>> s(d);
     const double k = 1e4, e = 0.5, R = 0.01, v0 = 0.1;
     const int m = s.add_material(grain(k, e, 0.3));
     const V3 xf(0, 0, 0), xm(-2.2 * R, 0, 0);
@@ -240,7 +240,7 @@ TEST(DemDynamics, FixedGrainIsAWallToItsPartner) {
 TEST(DemDynamics, FixingNamesTheParticle) {
   dem::Domain<double, 2> d;
   d.lo = V2::Constant(-1), d.hi = V2::Constant(1);
-  dem::System<dem::Model<double, 2, dem::paper_law>> s(d);
+  dem::System<dem::Model<double, 2, dem::PaperLaw>> s(d);
   const int m = s.add_material(grain(1e4, 0.5, 0.3));
   s.add_particle(V2::Zero(), V2(1, 0), 0.01, m);
   try {
@@ -266,7 +266,7 @@ TEST(DemDynamics, FixingNamesTheParticle) {
 TEST(DemDynamics, CollapseRoughBaseHoldsTheColumn) {
   dem::ColumnCollapse<double> c;
   c.column_length = 0.015, c.aspect_ratio = 1, c.tank_length = 0.03, c.rough_base = true;
-  dem::System<dem::Model<double, 2, dem::paper_law>> s(dem::collapse_domain<double, 2>(c));
+  dem::System<dem::Model<double, 2, dem::PaperLaw>> s(dem::collapse_domain<double, 2>(c));
   s.settings.warn_small_step = false;
   dem::build_column(s, c);
   const double d = c.diameter;
@@ -305,7 +305,7 @@ TEST(DemDynamics, CollapseSideWallsFormAChannel) {
   c.column_length = 0.0092, c.aspect_ratio = 1.5, c.tank_length = 0.015, c.slab_width = 3;
   c.side_walls = true, c.packing_friction = 0.5, c.friction = 0.5;
   c.overlap = 0.01, c.settle_ke = 1e-6;  // soft grains and an early stop: a short test
-  dem::System<dem::Model<double, 3, dem::paper_law>> s(dem::collapse_domain<double, 3>(c));
+  dem::System<dem::Model<double, 3, dem::PaperLaw>> s(dem::collapse_domain<double, 3>(c));
   s.settings.warn_small_step = false;
   EXPECT_FALSE(s.domain().periodic[1]);
   const auto w = dem::build_column(s, c);

@@ -182,7 +182,7 @@ TEST(DemImpact, ChungOoiTest4ObliqueGrossSlidingAndSticking) {
                  vt = 3.9 * std::sin(th);
     c.v1 = V3(vt, 0, -vn);
     c.dt = contact_dt(c, vn);
-    const auto r = dem::run_impact<dem::hertz_mindlin>(c);
+    const auto r = dem::run_impact<dem::HertzMindlin>(c);
     const double en = r.v1[2] / vn;
     EXPECT_NEAR(en, 0.98, 0.01) << deg;
     EXPECT_NEAR(r.v1[0], vt - 0.092 * (1 + en) * vn, 0.005 * vt) << deg;
@@ -194,7 +194,7 @@ TEST(DemImpact, ChungOoiTest4ObliqueGrossSlidingAndSticking) {
                  vt = 3.9 * std::sin(th);
     c.v1 = V3(vt, 0, -vn);
     c.dt = contact_dt(c, vn);
-    const auto r = dem::run_impact<dem::hertz_mindlin>(c);
+    const auto r = dem::run_impact<dem::HertzMindlin>(c);
     EXPECT_LT(std::abs(r.v1[0] - vt), 0.9 * 0.092 * std::abs(r.v1[2] + vn)) << "sticks at " << deg;
   }
 }
@@ -207,7 +207,7 @@ TEST(DemImpact, ChungOoiTest5NormalisedRecoilInGrossSliding) {
   for (double vt : {15.0, 30.0, 70.0}) {
     c.v1 = V3(vt, 0, -5.0);
     c.dt = contact_dt(c, 5.0);
-    const auto r = dem::run_impact<dem::hertz_mindlin>(c);
+    const auto r = dem::run_impact<dem::HertzMindlin>(c);
     const double psi = vt / (0.3 * 5);
     EXPECT_NEAR(r.v1[0] / (0.3 * 5), psi - 2, 0.01 * psi) << vt;
     EXPECT_NEAR(r.w1[1] * c.r1 / (0.3 * 5), 5.0, 0.05) << vt;
@@ -222,7 +222,7 @@ TEST(DemImpact, ChungOoiTests6To8SpinningSpheresSlide) {
   // test 6: ω R / v_n = 10 on the plane
   c.v1 = V3(0, 0, -0.2), c.w1 = V3(0, 20, 0);
   c.dt = contact_dt(c, 0.2);
-  auto r = dem::run_impact<dem::hertz_mindlin>(c);
+  auto r = dem::run_impact<dem::HertzMindlin>(c);
   const double en6 = r.v1[2] / 0.2;
   EXPECT_NEAR(en6, 0.5, 0.01);
   EXPECT_NEAR(r.w1[1], 20 - 2.5 * 0.4 * (1 + en6) * 0.2 / 0.1, 0.01 * 20) << "test 6";
@@ -231,7 +231,7 @@ TEST(DemImpact, ChungOoiTests6To8SpinningSpheresSlide) {
   c = hertz_case(7.0e10, 0.33, 2700, 0.1, 0.5, 0.4, false);
   c.v1 = V3(0, 0, -0.2), c.v2 = V3(0, 0, 0.2), c.w1 = c.w2 = V3(0, 22, 0);
   c.dt = contact_dt(c, 0.4);
-  r = dem::run_impact<dem::hertz_mindlin>(c);
+  r = dem::run_impact<dem::HertzMindlin>(c);
   const double en7 = (r.v1[2] - r.v2[2]) / 0.4;
   EXPECT_NEAR(en7, 0.5, 0.01);
   EXPECT_NEAR(r.w1[1], 22 - 2.5 * 0.4 * (1 + en7) * 0.2 / 0.1, 0.01 * 22) << "test 7";
@@ -241,7 +241,7 @@ TEST(DemImpact, ChungOoiTests6To8SpinningSpheresSlide) {
   c.r2 = 0.5;
   c.mass2 = 1e9;
   c.v1 = V3(0, 0, -0.2), c.v2 = V3::Zero(), c.w1 = V3(0, 20, 0), c.w2 = V3::Zero();
-  r = dem::run_impact<dem::hertz_mindlin>(c);
+  r = dem::run_impact<dem::HertzMindlin>(c);
   const double en8 = r.v1[2] / 0.2;
   EXPECT_NEAR(en8, 0.5, 0.01);
   EXPECT_NEAR(r.w1[1], 20 - 2.5 * 0.4 * (1 + en8) * 0.2 / 0.1, 0.01 * 20) << "test 8";

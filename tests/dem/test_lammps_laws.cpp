@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -86,12 +87,16 @@ dem::lammps::GranCoefficients<double> coefficients(const std::string& style) {
   return c;
 }
 
+double worst_deviation = 0;  ///< largest |a − b| / scale seen by expect_close
+
 /// |a − b| ≤ eps · scale for each component.
 void expect_close(const std::vector<double>& got, const std::vector<double>& want, double scale,
                   double eps, const std::string& what) {
   ASSERT_EQ(got.size(), want.size()) << what;
-  for (std::size_t k = 0; k < got.size(); ++k)
+  for (std::size_t k = 0; k < got.size(); ++k) {
     EXPECT_NEAR(got[k], want[k], eps * scale) << what << " [" << k << "]";
+    worst_deviation = std::max(worst_deviation, std::abs(got[k] - want[k]) / scale);
+  }
 }
 double largest(const std::vector<double>& v) {
   double m = 0;
@@ -198,6 +203,8 @@ TEST(DemLammpsLaws, GranHistoryMatchesReferenceForces) {
     tensile += c.field.at("init_contacts").find("normal_force: -") != std::string::npos;
     walls += c.field.at("wall") != "none";
   }
+  std::printf("LAMMPS gran reference: %zu cases, largest deviation %.1e of the force scale\n",
+              cases.size(), worst_deviation);
   // the table covers the branches that differ from lbdem's own laws
   EXPECT_GE(slips, 3);
   EXPECT_GE(tensile, 1);
@@ -271,6 +278,7 @@ TEST(DemLammpsLaws, GranHookeRestitutionAndContactTimeMatchTable) {
   using Law = dem::LammpsGranHookeHistory;
   const auto rows = restitution_table();
   ASSERT_EQ(rows.size(), 12u);
+  double worst_e = 0, worst_tc = 0;
   const double k = 1e5, rho = 2500, r = 0.005;
   const double m = rho * 4.0 / 3 * std::numbers::pi * r * r * r;
   for (const auto& row : rows) {
@@ -289,8 +297,12 @@ TEST(DemLammpsLaws, GranHookeRestitutionAndContactTimeMatchTable) {
       const double e = res.v1[2] - res.v2[2];
       EXPECT_NEAR(e, row.e, 2e-3 * row.e) << "e = " << row.e << (wall ? " (wall)" : "");
       EXPECT_NEAR(res.contact_time, tc, 2e-3 * tc) << "e = " << row.e << (wall ? " (wall)" : "");
+      worst_e = std::max(worst_e, std::abs(e / row.e - 1));
+      worst_tc = std::max(worst_tc, std::abs(res.contact_time / tc - 1));
     }
   }
+  std::printf("gran/hooke/history impacts: |e/e_table - 1| <= %.1e, |t_c/t_table - 1| <= %.1e\n",
+              worst_e, worst_tc);
 }
 
 // The law's step limits are those of the same oscillator: t_c = π / √(k/m* − γ_n²/4).
@@ -312,7 +324,7 @@ TEST(DemLammpsLaws, GranHookeStepLimits) {
 }
 
 // gran/hertz/history without damping is the Hertz solution with k_n = 4/3 E*: peak overlap,
-// peak force and contact time of an elastic impact within 0.5 % (Johnson 1985, as in
+// peak force and contact time of an elastic impact within 0.1 % (Johnson 1985, as in
 // DemImpact.ChungOoiTests1And2HertzElastic), head-on and against a wall.
 TEST(DemLammpsLaws, GranHertzElasticImpactMatchesHertzTheory) {
   using Law = dem::LammpsGranHertzHistory;
@@ -331,12 +343,16 @@ TEST(DemLammpsLaws, GranHertzElasticImpactMatchesHertzTheory) {
     const double tc = dem::hertz_contact_time(meff, reff, estar, v);
     ic.dt = tc / 4000;
     const auto res = dem::run_impact<Law>(ic, mat, mat);
-    EXPECT_NEAR(res.max_overlap, dmax, 5e-3 * dmax) << (wall ? "wall" : "pair");
+    EXPECT_NEAR(res.max_overlap, dmax, 1e-3 * dmax) << (wall ? "wall" : "pair");
     EXPECT_NEAR(res.peak_force, kn * std::sqrt(reff * dmax) * dmax,
-                5e-3 * kn * std::sqrt(reff) * std::pow(dmax, 1.5))
+                1e-3 * kn * std::sqrt(reff) * std::pow(dmax, 1.5))
         << (wall ? "wall" : "pair");
-    EXPECT_NEAR(res.contact_time, tc, 5e-3 * tc) << (wall ? "wall" : "pair");
+    EXPECT_NEAR(res.contact_time, tc, 1e-3 * tc) << (wall ? "wall" : "pair");
     EXPECT_NEAR(res.v1[2] - res.v2[2], v, 1e-6 * v) << (wall ? "wall" : "pair") << ": elastic";
+    std::printf("gran/hertz/history elastic %s: delta_max %+.1e, F_max %+.1e, t_c %+.1e\n",
+                wall ? "wall" : "pair", res.max_overlap / dmax - 1,
+                res.peak_force / (kn * std::sqrt(reff * dmax) * dmax) - 1,
+                res.contact_time / tc - 1);
   }
 }
 

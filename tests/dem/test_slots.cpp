@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -51,25 +52,29 @@ dem::System<dem::Model<double, 3, Twisting>> spin_on_floor(double omega0, double
 }  // namespace
 
 // Slipping: the twisting torque is held at μ_tw N = μ_tw m g, so the spin falls linearly,
-// dω/dt = −μ_tw m g / I (I = 2/5 m R²); after 0.1 s within 0.5 % of ω0 − 0.1 μ_tw m g / I.
+// dω/dt = −μ_tw m g / I (I = 2/5 m R²); after 0.1 s within 0.1 % of ω0 − 0.1 μ_tw m g / I.
 TEST(DemSlots, SDSTwistingSpinDownAtTheCap) {
   const double R = 0.005, mass = 2500 * 4.0 / 3 * std::numbers::pi * R * R * R;
   const double inertia = 0.4 * mass * R * R, mu = 1e-4, omega0 = 20;
   const auto s = spin_on_floor(omega0, 1.0, mu, 0.1);
   const double expected = omega0 - 0.1 * mu * mass * 9.81 / inertia;
   ASSERT_GT(expected, 0.0);
-  EXPECT_NEAR(s.particles.omega(0)[2], expected, 5e-3 * expected);
+  EXPECT_NEAR(s.particles.omega(0)[2], expected, 1e-3 * expected);
   EXPECT_NEAR(s.particles.omega(0)[0], 0.0, 1e-12);
+  std::printf("SDS twisting at the cap: omega(0.1 s) / analytic - 1 = %+.1e\n",
+              s.particles.omega(0)[2] / expected - 1);
 }
 
 // Sticking: an undamped torsional spring k_tw on the sphere's inertia oscillates with
-// ω(t) = ω0 cos(√(k_tw/I) t); half a period later the spin is −ω0 (within 1 %).
+// ω(t) = ω0 cos(√(k_tw/I) t); half a period later the spin is −ω0 (within 1e-4).
 TEST(DemSlots, SDSTwistingStickingOscillates) {
   const double R = 0.005, mass = 2500 * 4.0 / 3 * std::numbers::pi * R * R * R;
   const double inertia = 0.4 * mass * R * R, k_tw = 1e-6, omega0 = 0.01;
   const double half_period = std::numbers::pi * std::sqrt(inertia / k_tw);
   const auto s = spin_on_floor(omega0, k_tw, 1.0, half_period);
-  EXPECT_NEAR(s.particles.omega(0)[2], -omega0, 0.01 * omega0);
+  EXPECT_NEAR(s.particles.omega(0)[2], -omega0, 1e-4 * omega0);
+  std::printf("SDS twisting, sticking: omega(T/2) / (-omega0) - 1 = %+.1e\n",
+              s.particles.omega(0)[2] / -omega0 - 1);
 }
 
 // Twisting has nothing to resist in 2D (spins are normal to the plane, n lies in it).

@@ -247,7 +247,7 @@ TEST(DemStatics, PackingDenseVersusLoose) {
   auto packing = [](double mu) {
     dem::Domain<double, 2> d;
     d.lo = V2(0, 0), d.hi = V2(0.15, 0.5), d.periodic = {true, false};
-    dem::System<dem::Model<double, 2, dem::paper_law>> s(d);
+    dem::System<dem::Model<double, 2, dem::PaperLaw>> s(d);
     build_pile(s, mu, 0.15, 0.25);
     s.settings.warn_small_step = false;
     const double dt = s.step_limits().contact_time / 25;
@@ -270,7 +270,7 @@ TEST(DemStatics, PackingDenseVersusLoose) {
 TEST(DemStatics, SolidFractionOfKnownGeometry) {
   dem::Domain<double, 3> d;
   d.lo = V3::Zero(), d.hi = V3::Constant(1), d.periodic = {true, false, false};
-  dem::System<dem::Model<double, 3, dem::paper_law>> s(d);
+  dem::System<dem::Model<double, 3, dem::PaperLaw>> s(d);
   dem::Material<double> m;
   m.stiffness = 1;
   s.add_material(m);

@@ -13,8 +13,8 @@
 namespace dem = lbdem::dem;
 using V2 = lbdem::Vec<double, 2>;
 using V3 = lbdem::Vec<double, 3>;
-using Sys3 = dem::System<dem::Model<double, 3, dem::paper_law>>;
-using Sys2 = dem::System<dem::Model<double, 2, dem::paper_law>>;
+using Sys3 = dem::System<dem::Model<double, 3, dem::PaperLaw>>;
+using Sys2 = dem::System<dem::Model<double, 2, dem::PaperLaw>>;
 
 namespace {
 template <class F>

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "constant_rolling_torque.hpp"
@@ -44,6 +45,8 @@ TEST(DemExtension, RadiusScaledSpringContactTimeIsPiOverOmega) {
     const double u = r.v1[2] - r.v2[2];  // relative normal speed after: elastic
     EXPECT_NEAR(u, 0.3, 1e-6) << p.r1 << " " << p.r2 << (p.wall ? " wall" : "");
     EXPECT_NE(r.contact_time, previous);
+    std::printf("radius-scaled spring R1 = %g, R2 = %g%s: t_c / (pi/omega) - 1 = %+.1e\n", p.r1,
+                p.r2, p.wall ? " (wall)" : "", r.contact_time / tc - 1);
     previous = r.contact_time;
   }
   // and the system's step limits come from the slot
@@ -68,7 +71,7 @@ TEST(DemExtension, RadiusScaledSpringContactTimeIsPiOverOmega) {
 
 // A sphere rolling without slip on a floor under a constant rolling torque μ_r R N: from
 // m dv/dt = f, I dω/dt = −f R − μ_r R N and v = ω R, dv/dt = −(5/7) μ_r g (I = 2/5 m R²).
-// The measured deceleration over 0.05–0.35 s is within 1 % of it, and the sphere keeps rolling
+// The measured deceleration over 0.05–0.35 s is within 0.1 % of it, and the sphere keeps rolling
 // (v = ω R to 0.1 %).
 TEST(DemExtension, ConstantRollingTorqueDeceleratesAtFiveSeventhsMuG) {
   using Law = dem::ContactLaw<dem::Hooke, dem::RestitutionDamping, dem::LinearHistory,
@@ -98,6 +101,8 @@ TEST(DemExtension, ConstantRollingTorqueDeceleratesAtFiveSeventhsMuG) {
   const double t1 = 0.05, t2 = 0.35;
   const double u1 = speed_at(t1), u2 = speed_at(t2);
   const double a = (u1 - u2) / (t2 - t1), expected = 5.0 / 7 * 0.02 * g;
-  EXPECT_NEAR(a, expected, 0.01 * expected);
+  EXPECT_NEAR(a, expected, 1e-3 * expected);
+  std::printf("constant rolling torque: deceleration / (5/7 mu_r g) - 1 = %+.1e\n",
+              a / expected - 1);
   EXPECT_NEAR(s.particles.omega(0)[1] * R, u2, 1e-3 * u2);
 }
