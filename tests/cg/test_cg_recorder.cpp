@@ -16,6 +16,7 @@
 
 #include "lbdem/cg/study/series_file.hpp"
 #include "lbdem/dem.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 #include "lbdem/solver/cg_recorder.hpp"
 
 namespace {

@@ -33,10 +33,10 @@
 #include "lbdem/cg/study/scene.hpp"
 #include "lbdem/cg/study/series_file.hpp"
 #include "lbdem/cg/study/stages.hpp"
-#include "lbdem/dem/column_collapse.hpp"
 #include "lbdem/dem/domain.hpp"
 #include "lbdem/io/json.hpp"
 #include "lbdem/io/vtk.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 #include "lbdem/solver/cg_views.hpp"
 
 namespace lbdem::solver {
