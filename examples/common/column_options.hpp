@@ -1,8 +1,8 @@
 #pragma once
 // Command-line flags of the column-collapse scene, shared by the dry and the submerged drivers so
 // that the same flag means the same thing in both.
-#include "lbdem/scenes/column_collapse.hpp"
 #include "lbdem/io/cli.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 
 namespace lbdem::examples {
 

@@ -1,10 +1,10 @@
 #pragma once
-// The elastic frictionless gas of the energy validation (issue 3: total energy to 1e-6 over 10³
-// collisions per particle at Δt = t_c/50): used by tests/dem (tests/support/elastic_gas_energy.hpp) and by the
-// examples/elastic_gas driver. Periodic box, unit diameter and mass, velocities uniform in
-// (−1, 1)^D: 32 disks at area fraction 0.4 (2D) or 64 spheres at volume fraction 0.3 (3D).
-// Δt = t_c / steps_per_tc, with t_c the Hooke contact time or, for Hertz, the contact time at
-// unit approach speed, 2.868 (m*² / (R* E*² v))^{1/5}.
+// The elastic frictionless gas of the energy validation (total energy to 1e-6 over 10³ collisions
+// per particle at Δt = t_c/50), used by tests/dem (through tests/support/elastic_gas_energy.hpp)
+// and by the examples/elastic_gas driver. Periodic box, unit diameter and mass, velocities
+// uniform in (−1, 1)^D: 32 disks at area fraction 0.4 (2D) or 64 spheres at volume fraction 0.3
+// (3D). Δt = t_c / steps_per_tc, with t_c the Hooke contact time or, for Hertz, the contact time
+// at unit approach speed, 2.868 (m*² / (R* E*² v))^{1/5}.
 #include <algorithm>
 #include <cmath>
 #include <random>
