@@ -11,13 +11,13 @@
 #include <string>
 #include <tuple>
 
-#include "lbdem/dem/column_collapse.hpp"
 #include "lbdem/io/cli.hpp"
 #include "lbdem/io/csv.hpp"
 #include "lbdem/io/json.hpp"
 #include "lbdem/io/progress.hpp"
 #include "lbdem/io/series.hpp"
 #include "lbdem/lbm.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 #include "lbdem/solver.hpp"
 #include "lbdem/solver/cg_recorder.hpp"
 #include "lbdem/solver/cg_views.hpp"
@@ -231,7 +231,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
 template <int D, class Inner, class Scheme>
 int simulate_with(dem::ColumnCollapse<double>& c, const Run& r) {
   using Collision = lbm::Smagorinsky<Inner>;
-  using M = solver::Model<double, typename Inner::lattice_type, Collision, lbm::AA, dem::paper_law,
+  using M = solver::Model<double, typename Inner::lattice_type, Collision, lbm::AA, dem::PaperLaw,
                           Scheme>;
   return simulate<D, M>(c, r, [&](double tau) { return Collision(Inner(tau), r.smagorinsky); });
 }

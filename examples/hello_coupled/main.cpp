@@ -8,7 +8,7 @@
 
 using namespace lbdem;
 using Model =
-    solver::Model<double, lattice::D3Q19, lbm::TRT<lattice::D3Q19, double>, lbm::AA, dem::paper_law,
+    solver::Model<double, lattice::D3Q19, lbm::TRT<lattice::D3Q19, double>, lbm::AA, dem::PaperLaw,
                   coupling::Psm<coupling::PlaneCut, coupling::WeightLinear>>;
 
 int main() {

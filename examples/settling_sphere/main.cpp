@@ -255,7 +255,7 @@ int run_periodic(const Options& o, io::Json summary) {
 template <class T, class C, class Scheme>
 int dispatch(const Options& o, io::Json s) {
   if (o.geometry == "periodic") return run_periodic<T, C, Scheme>(o, s);
-  using M = solver::Model<T, D3Q19, C, lbm::AA, dem::paper_law, Scheme>;
+  using M = solver::Model<T, D3Q19, C, lbm::AA, dem::PaperLaw, Scheme>;
   return run<M>(o, s, [](double tau) { return C(tau); });
 }
 

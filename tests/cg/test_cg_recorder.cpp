@@ -16,6 +16,7 @@
 
 #include "lbdem/cg/study/series_file.hpp"
 #include "lbdem/dem.hpp"
+#include "lbdem/scenes/column_collapse.hpp"
 #include "lbdem/solver/cg_recorder.hpp"
 
 namespace {
@@ -51,7 +52,7 @@ auto lattice_system(double a, int nx, int nz, int ny) {
   d.hi = V::Zero();
   d.hi[0] = nx * a, d.hi[D - 1] = 2 * nz * a;
   if constexpr (D == 3) d.hi[1] = ny * a, d.periodic[1] = true;
-  dem::System<dem::Model<double, D, dem::paper_law>> s(d);
+  dem::System<dem::Model<double, D, dem::PaperLaw>> s(d);
   auto m = dem::Material<double>{};
   m.stiffness = 1e5, m.density = 2500;
   const int id = s.add_material(m);
@@ -146,7 +147,7 @@ TEST(CgRecorder, SingleCubeRvesGiveTheSamePhi) { static_lattice<2>(1, "lat2b1");
 TEST(CgRecorder, DryColumnCollapseRecordedAndStudied) {
   dem::ColumnCollapse<double> c;
   c.column_length = 0.036, c.aspect_ratio = 1.0, c.tank_length = 0.12;
-  dem::System<dem::Model<double, 2, dem::paper_law>> s(dem::collapse_domain<double, 2>(c));
+  dem::System<dem::Model<double, 2, dem::PaperLaw>> s(dem::collapse_domain<double, 2>(c));
   s.settings.warn_small_step = false;
   const auto walls = dem::build_column(s, c);
   using V = lbdem::Vec<double, 2>;

@@ -52,7 +52,7 @@ auto falling_fill(const lbdem::Vec<double, D>& hi, const std::array<bool, D>& pe
   using V = lbdem::Vec<double, D>;
   dem::Domain<double, D> d;
   d.lo = V::Zero(), d.hi = hi, d.periodic = periodic;
-  dem::System<dem::Model<double, D, dem::paper_law>> s(d);
+  dem::System<dem::Model<double, D, dem::PaperLaw>> s(d);
   auto m = dem::Material<double>{};
   m.stiffness = D == 2 ? 1e7 : 1e5, m.density = 2500, m.restitution = 0.3, m.friction = 0.5;
   m.tangential_damping_ratio = 1.0;

@@ -26,7 +26,7 @@ TEST(DemPile, SlabStressEqualsTheWeightOfTheDisksAboveAndShearStressVanishes) {
   const double width = 0.1, g = 9.81;
   dem::Domain<double, 2> d;
   d.lo = V2(0, 0), d.hi = V2(width, 0.3), d.periodic = {true, false};
-  dem::System<dem::Model<double, 2, dem::paper_law>> s(d);
+  dem::System<dem::Model<double, 2, dem::PaperLaw>> s(d);
   auto m = dem::Material<double>{};
   m.stiffness = 1e6, m.density = 2500, m.restitution = 0.3, m.friction = 0.5;
   m.tangential_damping_ratio = 1.0;

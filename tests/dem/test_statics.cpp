@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "elastic_gas.hpp"
+#include "../support/elastic_gas_energy.hpp"
 #include "lbdem/dem.hpp"
 
 namespace dem = lbdem::dem;
@@ -52,7 +52,7 @@ double collision_energy_error(const std::vector<std::array<double, 2 * D + 1>>& 
   s.settings.warn_small_step = false;
   s.initialize();
   const auto lim = s.step_limits();
-  const double dt = Normal::is_hertz ? lim.contact_time / 10 : lim.contact_time / 50;
+  const double dt = Normal::exponent != 1 ? lim.contact_time / 10 : lim.contact_time / 50;
   const double e0 = s.kinetic_energy();
   const auto momentum = [&] {
     V p = V::Zero();
@@ -247,7 +247,7 @@ TEST(DemStatics, PackingDenseVersusLoose) {
   auto packing = [](double mu) {
     dem::Domain<double, 2> d;
     d.lo = V2(0, 0), d.hi = V2(0.15, 0.5), d.periodic = {true, false};
-    dem::System<dem::Model<double, 2, dem::paper_law>> s(d);
+    dem::System<dem::Model<double, 2, dem::PaperLaw>> s(d);
     build_pile(s, mu, 0.15, 0.25);
     s.settings.warn_small_step = false;
     const double dt = s.step_limits().contact_time / 25;
@@ -270,7 +270,7 @@ TEST(DemStatics, PackingDenseVersusLoose) {
 TEST(DemStatics, SolidFractionOfKnownGeometry) {
   dem::Domain<double, 3> d;
   d.lo = V3::Zero(), d.hi = V3::Constant(1), d.periodic = {true, false, false};
-  dem::System<dem::Model<double, 3, dem::paper_law>> s(d);
+  dem::System<dem::Model<double, 3, dem::PaperLaw>> s(d);
   dem::Material<double> m;
   m.stiffness = 1;
   s.add_material(m);

@@ -12,9 +12,9 @@
 namespace lbdem::test {
 
 using OutPsm2 = solver::Model<double, lattice::D2Q9, lbm::BGK<lattice::D2Q9, double>, lbm::AA,
-                              dem::paper_law, coupling::Psm<coupling::PlaneCut>>;
+                              dem::PaperLaw, coupling::Psm<coupling::PlaneCut>>;
 using OutBb3 = solver::Model<double, lattice::D3Q19, lbm::BGK<lattice::D3Q19, double>, lbm::AA,
-                             dem::paper_law, coupling::BounceBack<coupling::ForceWen>>;
+                             dem::PaperLaw, coupling::BounceBack<coupling::ForceWen>>;
 
 inline dem::Material<double> out_glass() {
   dem::Material<double> m;

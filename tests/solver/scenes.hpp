@@ -8,7 +8,7 @@
 namespace lbdem::test {
 using lattice::D3Q19;
 using Psm3 = solver::Model<
-    double, D3Q19, lbm::BGK<D3Q19, double>, lbm::AA, dem::paper_law,
+    double, D3Q19, lbm::BGK<D3Q19, double>, lbm::AA, dem::PaperLaw,
     coupling::Psm<coupling::PlaneCut, coupling::WeightTau, coupling::SolidNobleTorczynski>>;
 
 inline dem::Material<double> glass() {
@@ -23,7 +23,7 @@ inline dem::Material<double> glass() {
 // carries no gravity, the particles feel (m − ρ_f V) g). Placed at their equilibrium overlap,
 // contact force and buoyant weight balance exactly, and at rest the fluid must add nothing: the
 // particles stay at rest to round-off (the scale of motion would be sqrt(g d) ~ 0.09 m/s).
-using BounceBack3 = solver::Model<double, D3Q19, lbm::BGK<D3Q19, double>, lbm::AA, dem::paper_law,
+using BounceBack3 = solver::Model<double, D3Q19, lbm::BGK<D3Q19, double>, lbm::AA, dem::PaperLaw,
                                   coupling::BounceBack<coupling::ForceWen>>;
 
 /// Fluid + particle momentum of a coupled solver (SI; per unit depth in 2D). Bounce-back's solid

@@ -223,7 +223,7 @@ TEST(SolverOutput, FluidOnlyAndDryModels) {
                  "> 0");
   }
 
-  using Dry = solver::DryModel<double, 3, dem::paper_law>;
+  using Dry = solver::DryModel<double, 3, dem::PaperLaw>;
   dem::Domain<double, 3> box;
   solver::Solver<Dry> s(box, 1e-4);
   const int m = s.dem().add_material(test::out_glass());

@@ -23,7 +23,7 @@ using test::glass;
 using test::Psm3;
 using test::Tank;
 
-using Dry = solver::DryModel<double, 3, dem::paper_law>;
+using Dry = solver::DryModel<double, 3, dem::PaperLaw>;
 using Wet2 = solver::FluidModel<double, D2Q9, lbm::TRT<D2Q9, double>>;
 
 template <class E, class F>
@@ -133,14 +133,14 @@ TEST(Solver, CoupledMomentumBalance) { coupled_momentum_balance<Psm3>(); }
 // Bounce-back with Ladd's force: the link exchange, the covering and the refill keep the balance.
 TEST(Solver, CoupledMomentumBalanceBounceBack) {
   coupled_momentum_balance<
-      solver::Model<double, D3Q19, lbm::BGK<D3Q19, double>, lbm::AA, dem::paper_law,
+      solver::Model<double, D3Q19, lbm::BGK<D3Q19, double>, lbm::AA, dem::PaperLaw,
                     coupling::BounceBack<coupling::ForceLadd>>>();
 }
 
 // The same balance for disks (D2Q9; mass, force and momentum per unit depth, scalar torque).
 TEST(Solver, CoupledMomentumBalance2D) {
   using Psm2 = solver::Model<
-      double, D2Q9, lbm::MRT<D2Q9, double>, lbm::AA, dem::paper_law,
+      double, D2Q9, lbm::MRT<D2Q9, double>, lbm::AA, dem::PaperLaw,
       coupling::Psm<coupling::PlaneCut, coupling::WeightLinear, coupling::SolidSuperposition>>;
   const double dx = 1e-4, nu = 1e-6, tau = 0.7;
   const double dt = (tau - 0.5) / 3 * dx * dx / nu;

@@ -2,8 +2,8 @@
 // The model struct a Solver is composed from: one type per slot (DESIGN.md §3).
 //
 //   using M = solver::Model<double, lattice::D3Q19, lbm::BGK<lattice::D3Q19, double>, lbm::AA,
-//                           dem::paper_law, coupling::PaperPsm>;
-//   using Dry = solver::DryModel<double, 3, dem::paper_law>;           // no lattice at all
+//                           dem::PaperLaw, coupling::PaperPsm>;
+//   using Dry = solver::DryModel<double, 3, dem::PaperLaw>;           // no lattice at all
 //   using Wet = solver::FluidModel<double, lattice::D2Q9, lbm::TRT<lattice::D2Q9, double>>;
 //
 // Any struct with the same member names is a model too (the concepts below check it).

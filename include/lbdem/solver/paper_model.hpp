@@ -8,7 +8,7 @@
 //                the MechSys solid operator, one particle per cell (the larger γ wins); the
 //                particle force from the unscaled B Ω^s
 //   step order   u_s from the previous step, one DEM step per LBM step, position-Verlet kick
-//   contact law  Hookean spring-dashpot with Coulomb friction (dem::paper_law)
+//   contact law  Hookean spring-dashpot with Coulomb friction (dem::PaperLaw)
 // A user switches one piece off by deriving and renaming that slot, e.g.
 //   struct NoLimiter : solver::PaperModel<double, lattice::D3Q19> { using limiter = lbm::NoLimiter;
 //   };
@@ -33,7 +33,7 @@ struct PaperModel {
   using streaming = lbm::AA;
   using forcing = lbm::VelocityShiftForce<T, L::D>;
   using limiter = lbm::PopulationLimiter;
-  using contact_law = dem::paper_law;
+  using contact_law = dem::PaperLaw;
   using coupling = coupling::PaperPsm;
   using step_order = MechSysStepOrder;
   static constexpr int dim = L::D;

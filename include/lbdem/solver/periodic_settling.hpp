@@ -71,7 +71,7 @@ inline double dilute_array_drag(double phi) {
 template <class Collision, class Scheme, Real T = double>
 PeriodicSettlingResult periodic_settling(const PeriodicSettlingCase& c) {
   using L = lattice::D3Q19;
-  using M = Model<T, L, Collision, lbm::AA, dem::paper_law, Scheme>;
+  using M = Model<T, L, Collision, lbm::AA, dem::PaperLaw, Scheme>;
   require(c.cells >= 4, "periodic_settling: cells = ", c.cells, " must be >= 4");
   require(c.radius > 0 && 4 * c.radius < double(c.cells), "periodic_settling: radius = ", c.radius,
           " cells must lie in (0, cells/4 = ", double(c.cells) / 4,

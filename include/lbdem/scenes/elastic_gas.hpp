@@ -1,10 +1,10 @@
 #pragma once
-// The elastic frictionless gas of the energy validation (issue 3: total energy to 1e-6 over 10³
-// collisions per particle at Δt = t_c/50): used by tests/dem (elastic_gas.hpp) and by the
-// examples/elastic_gas driver. Periodic box, unit diameter and mass, velocities uniform in
-// (−1, 1)^D: 32 disks at area fraction 0.4 (2D) or 64 spheres at volume fraction 0.3 (3D).
-// Δt = t_c / steps_per_tc, with t_c the Hooke contact time or, for Hertz, the contact time at
-// unit approach speed, 2.868 (m*² / (R* E*² v))^{1/5}.
+// The elastic frictionless gas of the energy validation (total energy to 1e-6 over 10³ collisions
+// per particle at Δt = t_c/50), used by tests/dem (through tests/support/elastic_gas_energy.hpp)
+// and by the examples/elastic_gas driver. Periodic box, unit diameter and mass, velocities
+// uniform in (−1, 1)^D: 32 disks at area fraction 0.4 (2D) or 64 spheres at volume fraction 0.3
+// (3D). Δt = t_c / steps_per_tc, with t_c the Hooke contact time or, for Hertz, the contact time
+// at unit approach speed, 2.868 (m*² / (R* E*² v))^{1/5}.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -57,7 +57,7 @@ double elastic_gas_energy(double steps_per_tc, double collisions, Probe&& probe)
   s.settings.warn_small_step = false;
   s.initialize();
   double tc = s.step_limits().contact_time;
-  if constexpr (Normal::is_hertz) {
+  if constexpr (Normal::exponent != 1) {  // Hertz: the contact time at unit speed
     const double e_star = m.youngs_modulus / (2 * (1 - m.poisson_ratio * m.poisson_ratio));
     const double m_eff = 0.5, r_eff = 0.25;
     tc = 2.868 * std::pow(m_eff * m_eff / (r_eff * e_star * e_star), 0.2);
