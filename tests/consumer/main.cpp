@@ -4,7 +4,6 @@
 #include <cstdio>
 
 int main() {
-  std::printf("lbdem %d.%d.%d\n", lbdem::version_major, lbdem::version_minor,
-              lbdem::version_patch);
+  std::printf("lbdem %d.%d.%d\n", lbdem::version_major, lbdem::version_minor, lbdem::version_patch);
   return lbdem::version_major == LBDEM_VERSION_MAJOR ? 0 : 1;
 }
