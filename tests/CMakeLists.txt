@@ -10,8 +10,11 @@ function(lbdem_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE lbdem::lbdem lbdem_project_options GTest::gtest_main)
+  # Inputs come from the source tree; whatever a test writes goes to its build folder
+  # (LBDEM_TEST_OUTPUT_DIR) or a scratch folder, never to the source tree.
   target_compile_definitions(${name} PRIVATE
-    LBDEM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+    LBDEM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    LBDEM_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   set(labels unit)
   if(ARG_LABELS)
     set(labels ${ARG_LABELS})

@@ -5,7 +5,8 @@
 //  - 3D Taylor-Green decay at 64^3: viscosity within 1 % for D3Q19 (BGK, MRT) and D3Q27
 //    (BGK, TRT);
 //  - the largest stable lid velocity against tau for each operator on lbmpy's 40^2 cavity
-//    (printed as the table of docs/validation-lbm.md and written to stability_map.csv).
+//    (printed as the table of docs/validation-lbm.md and written to stability_map.csv in the
+//    test's build folder, LBDEM_TEST_OUTPUT_DIR).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -111,7 +112,7 @@ TEST(StabilityMap, LargestStableLidVelocityAgainstTau) {
   auto old = set_warning_handler([](const std::string&) {});
   const std::vector<double> taus = {0.5001, 0.501, 0.505, 0.51, 0.52, 0.55, 0.6, 0.8, 1.0};
   const long long steps = 10000;
-  std::ofstream csv("stability_map.csv");
+  std::ofstream csv(LBDEM_TEST_OUTPUT_DIR "/stability_map.csv");
   csv << "tau,bgk,trt,mrt\n";
   std::printf(
       "\n| tau | nu | BGK | TRT (Lambda=1/4) | MRT (LL2000 rates) |\n|---|---|---|---|---|\n");
