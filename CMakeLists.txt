@@ -18,6 +18,9 @@ option(LBDEM_BUILD_BENCHMARKS "Build the micro-benchmarks" ${PROJECT_IS_TOP_LEVE
 option(LBDEM_WERROR "Treat warnings as errors on lbdem's own targets" OFF)
 option(LBDEM_NATIVE "Compile lbdem's own targets with -march=native" ${PROJECT_IS_TOP_LEVEL})
 option(LBDEM_NO_MATH_ERRNO "Compile lbdem's own targets with -fno-math-errno (lbdem::no_math_errno)" ON)
+set(LBDEM_SANITIZE "" CACHE STRING
+    "Sanitizers for lbdem's own targets, as -fsanitize= takes them (e.g. address,undefined; thread)")
+option(LBDEM_BUILD_FUZZERS "Build the libFuzzer harnesses of the readers (clang++ only)" OFF)
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -54,6 +57,15 @@ target_compile_options(lbdem_project_options INTERFACE
   $<$<AND:$<CXX_COMPILER_ID:GNU,Clang>,$<BOOL:${LBDEM_NATIVE}>>:-march=native>)
 if(LBDEM_NO_MATH_ERRNO)
   target_link_libraries(lbdem_project_options INTERFACE lbdem_no_math_errno)
+endif()
+# Sanitizers: every finding stops the program (-fno-sanitize-recover), so a test that triggers one
+# fails. Instrumented loops do not vectorize, so clang's "loop not vectorized" warning for the
+# `omp simd` loops (-Wpass-failed) says nothing about the code there and is off.
+if(LBDEM_SANITIZE)
+  set(_lbdem_san -fsanitize=${LBDEM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(lbdem_project_options INTERFACE ${_lbdem_san}
+    $<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>)
+  target_link_options(lbdem_project_options INTERFACE ${_lbdem_san})
 endif()
 
 # --- install + export -----------------------------------------------------------------------------
