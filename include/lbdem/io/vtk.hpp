@@ -174,7 +174,9 @@ VtkArrayView interleaved(std::string name, const T* data, int given, int written
           " components given, at most ", written, " allowed");
   std::vector<const void*> comp(static_cast<std::size_t>(written), nullptr);
   std::vector<index_t> stride(static_cast<std::size_t>(written), given);
-  for (int c = 0; c < given; ++c) comp[static_cast<std::size_t>(c)] = data + c;
+  if (data != nullptr) {  // null + c is undefined even for no tuples
+    for (int c = 0; c < given; ++c) comp[static_cast<std::size_t>(c)] = data + c;
+  }
   return make_view<T>(std::move(name), written, tuples, std::move(comp), std::move(stride));
 }
 
