@@ -270,6 +270,8 @@ TEST(PolyData, TwoDimensionalPointsGetZeroZ) {
   EXPECT_EQ(f.array("PointData", "u").values, (std::vector<double>{1, 2, 0, 3, 4, 0}));
 }
 
+// Also the regression test of a UBSan finding (the sanitizer build runs it): the empty Points
+// array offset a null pointer per component.
 TEST(PolyData, EmptyAndMissingPoints) {
   PolyData empty(0);
   std::ostringstream os;
@@ -323,6 +325,93 @@ TEST(VtkReader, RejectsMalformedFiles) {
   EXPECT_THROW((void)lbdem::io::parse_vtk("<VTKFile><ImageData></VTKFile>"), InputError);
   EXPECT_THROW((void)lbdem::io::parse_vtk("<Other/>"), InputError);
   EXPECT_THROW((void)read_vtk("/nonexistent/x.vti"), InputError);
+}
+
+std::string vtk_error(const std::string& text) {
+  try {
+    (void)lbdem::io::parse_vtk(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string one_array(const std::string& attributes, const std::string& data) {
+  return "<VTKFile type=\"PolyData\"><PolyData><Piece><PointData><DataArray " + attributes + ">" +
+         data + "</DataArray></PointData></Piece></PolyData></VTKFile>";
+}
+
+// Found by tests/fuzz/fuzz_vtk on its seed corpus: a subnormal value, which the ascii writer
+// writes, made std::stod throw std::out_of_range (no InputError, no value). Now read exactly.
+TEST(VtkReader, AsciiSubnormalsReadBack) {
+  const double d = 6.32490805036443e-310;
+  const float f = 1e-40F;
+  std::vector<double> a = {d, -d, 4.9e-324};
+  std::vector<float> b = {f, -f, 1.0F};
+  PolyData pd(3);
+  pd.points({a.data(), a.data(), a.data()}).scalar("a", a.data()).scalar("b", b.data());
+  std::ostringstream os;
+  pd.write(os, {VtkFormat::ascii});
+  const auto file = lbdem::io::parse_vtk(os.str());
+  EXPECT_EQ(file.array("PointData", "a").values, a);
+  const auto& back = file.array("PointData", "b").values;
+  ASSERT_EQ(back.size(), 3U);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(static_cast<float>(back[k]), b[k]);
+  EXPECT_EQ(lbdem::io::parse_vtk(one_array("type=\"Float64\" Name=\"p\"", "+1.5 -2 nan"))
+                .array("PointData", "p")
+                .values[0],
+            1.5);
+  EXPECT_NE(vtk_error(one_array("type=\"Float64\" Name=\"p\"", "1 2x")).find("'2x' is not a"),
+            std::string::npos);
+  EXPECT_NE(vtk_error(one_array("type=\"Float32\" Name=\"p\"", "1e39")).find("(out of range)"),
+            std::string::npos);
+}
+
+// Found by tests/fuzz/fuzz_vtk (out of memory): an entity without its ';' at the end of a text
+// or an attribute ("&quot") set the scan position to npos, which wrapped to 0 and looped forever.
+TEST(VtkReader, EntityWithoutSemicolonIsAnError) {
+  EXPECT_NE(vtk_error("<VTKFile a=\"&quot\"/>").find("'&' without its ';' in '&quot'"),
+            std::string::npos)
+      << vtk_error("<VTKFile a=\"&quot\"/>");
+  EXPECT_NE(vtk_error("<VTKFile>x &amp</VTKFile>").find("without its ';'"), std::string::npos);
+}
+
+// Found while fuzzing the binary path (ASan: heap-buffer-overflow): a binary header of 2^64 - 8
+// bytes wrapped `header size + bytes` to 0, so the size check passed and the decoder read past
+// the data.
+TEST(VtkReader, BinaryHeaderLongerThanItsDataIsAnError) {
+  // base64 of the UInt64 header 0xFFFFFFFFFFFFFFF8 and 8 zero bytes.
+  const std::string text = "+P////////8AAAAAAAAAAA==";
+  const std::string e = vtk_error(
+      "<VTKFile type=\"PolyData\" header_type=\"UInt64\"><PolyData><Piece><PointData>"
+      "<DataArray type=\"Float64\" Name=\"a\" format=\"binary\">" +
+      text + "</DataArray></PointData></Piece></PolyData></VTKFile>");
+  EXPECT_NE(e.find("header says 18446744073709551608 bytes, only 8 present"), std::string::npos)
+      << e;
+}
+
+// Found while fuzzing (UBSan: division by zero): NumberOfComponents="0" divided by zero in the
+// whole-tuples check; text or a negative count is an error too.
+TEST(VtkReader, ComponentCountMustBePositive) {
+  for (const char* n : {"0", "-3", "two", "", "1x"}) {
+    const std::string e = vtk_error(one_array(
+        "type=\"Float64\" Name=\"a\" NumberOfComponents=\"" + std::string(n) + "\"", "1 2"));
+    EXPECT_NE(e.find("is not an integer >= 1"), std::string::npos) << n << ": " << e;
+  }
+}
+
+// Found while fuzzing (ASan: stack-overflow): elements nested 1e5 deep overflowed the stack of
+// the recursive parser; nesting is limited to 256.
+TEST(VtkReader, DeepNestingIsAnError) {
+  std::string deep = "<VTKFile>";
+  for (int k = 0; k < 100000; ++k) deep += "<a>";
+  for (int k = 0; k < 100000; ++k) deep += "</a>";
+  deep += "</VTKFile>";
+  EXPECT_NE(vtk_error(deep).find("elements nested deeper than 256"), std::string::npos);
+  std::string ok = "<VTKFile>";
+  for (int k = 0; k < 200; ++k) ok += "<a>";
+  for (int k = 0; k < 200; ++k) ok += "</a>";
+  EXPECT_EQ(vtk_error(ok + "</VTKFile>"), "(no error)");
 }
 
 }  // namespace

@@ -9,12 +9,14 @@
 //   const auto& rho = f.array("PointData", "density");   // rho.values, rho.components
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -56,15 +58,15 @@ struct XmlElement {
 
 namespace detail {
 
-/// A small non-validating XML parser: elements, attributes, text, comments, the <?xml?>
-/// declaration and the five predefined entities. Enough for VTK files.
+/// A small non-validating XML parser: elements (nested at most 256 deep), attributes, text,
+/// comments, the <?xml?> declaration and the five predefined entities. Enough for VTK files.
 class XmlParser {
  public:
   explicit XmlParser(std::string_view s) : s_(s) {}
 
   XmlElement parse_document() {
     skip_misc();
-    XmlElement root = element();
+    XmlElement root = element(0);
     skip_misc();
     if (pos_ != s_.size()) fail("text after the root element");
     return root;
@@ -112,6 +114,10 @@ class XmlParser {
         continue;
       }
       const auto semi = t.find(';', k);
+      if (semi == std::string_view::npos) {
+        throw InputError("lbdem: XML: '&' without its ';' in '" + std::string(t.substr(k, 16)) +
+                         "'");
+      }
       const std::string_view ent = t.substr(k + 1, semi - k - 1);
       if (ent == "amp")
         out += '&';
@@ -129,7 +135,8 @@ class XmlParser {
     }
     return out;
   }
-  XmlElement element() {
+  XmlElement element(int depth) {
+    if (depth > max_depth) fail("elements nested deeper than " + std::to_string(max_depth));
     if (!starts("<")) fail("expected '<'");
     ++pos_;
     XmlElement el;
@@ -172,11 +179,12 @@ class XmlParser {
         ++pos_;
         return el;
       } else {
-        el.children.push_back(element());
+        el.children.push_back(element(depth + 1));
       }
     }
   }
 
+  static constexpr int max_depth = 256;  // VTK files nest about 5 deep; bounds the recursion
   std::string_view s_;
   std::size_t pos_ = 0;
 };
@@ -265,8 +273,12 @@ inline void decode_array(const XmlElement& el, const std::string& section, bool 
   a.section = section;
   a.name = el.has_attribute("Name") ? el.attribute("Name") : std::string();
   a.type = el.attribute("type");
-  if (el.has_attribute("NumberOfComponents"))
-    a.components = std::stoi(el.attribute("NumberOfComponents"));
+  if (el.has_attribute("NumberOfComponents")) {
+    const std::string& text = el.attribute("NumberOfComponents");
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), a.components);
+    require(r.ec == std::errc{} && r.ptr == text.data() + text.size() && a.components >= 1,
+            "VTK array '", a.name, "': NumberOfComponents=\"", text, "\" is not an integer >= 1");
+  }
   const std::string format = el.has_attribute("format") ? el.attribute("format") : "ascii";
   if (format == "ascii") {
     const char* p = el.text.data();
@@ -276,10 +288,23 @@ inline void decode_array(const XmlElement& el, const std::string& section, bool 
       if (p == end) break;
       const char* q = p;
       while (q < end && !(*q == ' ' || *q == '\n' || *q == '\r' || *q == '\t')) ++q;
-      // Float32 text is the shortest *float* representation: read it as a float.
-      const std::string tok(p, q);
-      a.values.push_back(a.type == "Float32" ? static_cast<double>(std::stof(tok))
-                                             : std::stod(tok));
+      // Float32 text is the shortest *float* representation: read it as a float. from_chars
+      // reads subnormals (which the writer writes) and nan/inf; a leading '+' is skipped.
+      const char* b = (*p == '+' && q - p > 1) ? p + 1 : p;
+      double v = 0;
+      std::from_chars_result r{};
+      if (a.type == "Float32") {
+        float f = 0;
+        r = std::from_chars(b, q, f);
+        v = f;
+      } else {
+        r = std::from_chars(b, q, v);
+      }
+      require(r.ec == std::errc{} && r.ptr == q, "VTK array '", a.name, "': '",
+              std::string_view(p, static_cast<std::size_t>(q - p)), "' is not a ",
+              a.type == "Float32" ? "Float32" : "number",
+              r.ec == std::errc::result_out_of_range ? " (out of range)" : "");
+      a.values.push_back(v);
       p = q;
     }
   } else if (format == "binary") {
@@ -288,7 +313,7 @@ inline void decode_array(const XmlElement& el, const std::string& section, bool 
     require(raw.size() >= hs, "VTK array '", a.name, "': binary data shorter than its header");
     const std::uint64_t nbytes =
         header64 ? load<std::uint64_t>(raw.data(), swap) : load<std::uint32_t>(raw.data(), swap);
-    require(raw.size() >= hs + nbytes, "VTK array '", a.name, "': header says ", nbytes,
+    require(nbytes <= raw.size() - hs, "VTK array '", a.name, "': header says ", nbytes,
             " bytes, only ", raw.size() - hs, " present");
     const unsigned char* d = raw.data() + hs;
     auto read_all = [&](auto tag, std::size_t sz) {
