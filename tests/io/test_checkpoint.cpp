@@ -170,3 +170,26 @@ TEST(Checkpoint, WriterMistakes) {
 }
 
 }  // namespace
+
+namespace {
+
+// Found by tests/fuzz/fuzz_checkpoint (UBSan: memcpy from a null pointer): reading an empty record
+// into an empty vector passed its null data() to memcpy.
+TEST(Checkpoint, EmptyRecordsReadBack) {
+  const auto path = lbdem_io_test::scratch_dir() / "empty.ckp";
+  {
+    CheckpointWriter w(path, "test-state", 1);
+    w.write("f", std::vector<double>{});
+    w.write("label", "");
+    w.commit();
+  }
+  const CheckpointReader r(path, "test-state");
+  EXPECT_EQ(r.count("f"), 0U);
+  EXPECT_TRUE(r.read_vector<double>("f").empty());
+  EXPECT_EQ(r.read_string("label"), "");
+  EXPECT_NE(
+      error_of([&] { (void)r.read_vector<float>("f"); }).find("holds float64, read as float32"),
+      std::string::npos);
+}
+
+}  // namespace

@@ -249,7 +249,7 @@ class CheckpointReader {
     const Record& r = checked<T>(name);
     require(r.count == out.size(), "checkpoint '", path_.string(), "' record '", name, "' has ",
             r.count, " elements, the destination ", out.size());
-    std::memcpy(out.data(), data_.data() + r.offset, out.size_bytes());
+    if (!out.empty()) std::memcpy(out.data(), data_.data() + r.offset, out.size_bytes());
   }
   template <CheckpointScalar T>
   void read(std::string_view name, T& value) const {
