@@ -51,7 +51,7 @@ TEST(CsvTable, ClearErrors) {
     (void)io::read_csv_table(bad);
     FAIL() << "no error for a non-numeric cell";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("line 4: 'x' in column 'b' is not a number"),
+    EXPECT_NE(std::string(e.what()).find("line 4: 'x' in column 'b' is not a finite number"),
               std::string::npos)
         << e.what();
   }
@@ -64,6 +64,26 @@ TEST(CsvTable, ClearErrors) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no column 'c' (columns: a, b)"), std::string::npos)
         << e.what();
+  }
+}
+
+// Found by tests/fuzz/fuzz_csv_table (a table must hold finite numbers): from_chars reads "inf"
+// and "nan", which the reader passed on as values.
+TEST(CsvTable, NonFiniteCellsAreErrors) {
+  const auto dir = scratch_dir();
+  std::filesystem::create_directories(dir);
+  for (const char* cell : {"inf", "-inf", "nan", "infinity"}) {
+    const auto path = dir / "t.csv";
+    std::ofstream(path) << "a,b\n1,2\n3," << cell << "\n";
+    try {
+      (void)io::read_csv_table(path);
+      FAIL() << "no error for " << cell;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("line 3: '") + cell +
+                                           "' in column 'b' is not a finite number"),
+                std::string::npos)
+          << e.what();
+    }
   }
 }
 

@@ -6,9 +6,10 @@
 //   for (std::size_t r = 0; r < t.rows(); ++r) use(t.at(r, "phi"), t.at(r, "K"));
 //   const std::vector<double>& K = t.column("K");
 //
-// A missing file, a short or non-numeric row, or an unknown column is an InputError naming the
-// file, the line and the value.
+// A missing file, a short or non-numeric row (nan and inf included), or an unknown column is an
+// InputError naming the file, the line and the value.
 #include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -98,8 +99,9 @@ inline CsvTable read_csv_table(const std::filesystem::path& path) {
     for (std::size_t k = 0; k < cells.size(); ++k) {
       const auto c = cells[k];
       const auto r = std::from_chars(c.data(), c.data() + c.size(), values[k]);
-      require(r.ec == std::errc{} && r.ptr == c.data() + c.size(), "CSV table '", path.string(),
-              "' line ", number, ": '", c, "' in column '", names[k], "' is not a number");
+      require(r.ec == std::errc{} && r.ptr == c.data() + c.size() && std::isfinite(values[k]),
+              "CSV table '", path.string(), "' line ", number, ": '", c, "' in column '", names[k],
+              "' is not a finite number");
     }
     t.append(std::move(values));
   }
