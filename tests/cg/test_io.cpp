@@ -171,6 +171,27 @@ TEST(Snapshot, BranchesWithoutContactPointsAndIncompleteColumnSetsAreRefused) {
   }
 }
 
+// Found by tests/fuzz/fuzz_snapshot (UBSan: 1e+300 is outside the range of long long): an id is
+// converted to an integer, which is undefined for a value beyond long long's range.
+TEST(Snapshot, IdsBeyondTheIntegerRangeAreErrors) {
+  const auto d = scratch("ids");
+  const auto p = (d / "p.csv").string(), c = (d / "c.csv").string();
+  const auto has = [](const std::string& s, const std::string& what) {
+    return s.find(what) != std::string::npos;
+  };
+  for (const char* id : {"1e300", "-1e300", "nan", "inf", "2.5"}) {
+    write_file(p, std::string("id,x,y,z,vx,vy,vz,r,m\n") + id + ",0,0,0,0,0,0,0.5,1\n");
+    EXPECT_TRUE(has(error_of(p, ""), "line 2: id ")) << id << ": " << error_of(p, "");
+    EXPECT_TRUE(has(error_of(p, ""), "is not an integer of at most 2^53")) << id;
+  }
+  write_file(p, "id,x,y,z,vx,vy,vz,r,m\n3,0,0,0,0,0,0,0.5,1\n");
+  write_file(c, "i,j,cx,cy,cz,fx,fy,fz\n3,1e300,0,0,0,1,0,0\n");
+  EXPECT_TRUE(has(error_of(p, c), "c.csv line 2: id 1e+300 is not an integer of at most 2^53"))
+      << error_of(p, c);
+  write_file(c, "i,j,cx,cy,cz,fx,fy,fz\n3,-1,0,0,0,1,0,0\n");
+  EXPECT_EQ(error_of(p, c), "(no error)");  // j = -1 (a wall) stays valid
+}
+
 TEST(Output, CsvHasAHeaderAndOneRowPerRveAndVtiIsImageData) {
   const auto d = scratch("out");
   const auto s = column_snapshot(0.0, 0.0);

@@ -8,6 +8,7 @@
 //     0-based rows; j = -1: wall. f is the force on particle i.
 //   series index: t, particles[, contacts] with file paths relative to the index file.
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -59,6 +60,13 @@ inline std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string::npos) return "";
   return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+/// A particle id read as a number: an integer of at most 2^53 in magnitude (a cast is UB beyond).
+inline long long as_id(double v, const std::string& path, index_t line) {
+  require(v == std::floor(v) && std::abs(v) <= 9007199254740992.0, "cg: ", path, " line ", line,
+          ": id ", v, " is not an integer of at most 2^53");
+  return static_cast<long long>(v);
 }
 
 inline CsvTable read_csv(const std::string& path) {
@@ -158,7 +166,7 @@ Snapshot<D> read_snapshot(const std::string& particles_path, const std::string& 
     require(s.m.back() > 0, "cg: ", particles_path, " line ", p.line[k], ": mass ", s.m.back(),
             " must be > 0");
     if (cid >= 0) {
-      const auto id = static_cast<long long>(p.number(k, cid));
+      const auto id = detail::as_id(p.number(k, cid), particles_path, p.line[k]);
       require(row_of.emplace(id, static_cast<index_t>(k)).second, "cg: ", particles_path, " line ",
               p.line[k], ": duplicate id ", id);
     }
@@ -198,7 +206,7 @@ Snapshot<D> read_snapshot(const std::string& particles_path, const std::string& 
               s.particles() - 1, ")");
       return static_cast<index_t>(id);
     }
-    const auto it = row_of.find(static_cast<long long>(id));
+    const auto it = row_of.find(detail::as_id(id, contacts_path, c.line[k]));
     require(it != row_of.end(), "cg: ", contacts_path, " line ", c.line[k], ": ", which, " = ", id,
             " is not a particle id");
     return it->second;
