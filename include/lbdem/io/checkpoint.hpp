@@ -59,7 +59,7 @@ constexpr std::uint8_t checkpoint_type() {
                         : std::is_floating_point_v<T> ? 0u
                         : std::is_signed_v<T>         ? 1u
                                                       : 2u;
-  return static_cast<std::uint8_t>(kind * 16u + sizeof(T));
+  return static_cast<std::uint8_t>(std::size_t{kind} * 16u + sizeof(T));
 }
 
 inline std::string checkpoint_type_name(std::uint8_t t) {

@@ -260,7 +260,7 @@ class CommandLine {
     for (const auto& r : rows) width = std::max(width, r.first.size());
     std::string s = "usage: " + program_ + " [options]\n\n" + description_ + "\n\noptions:\n";
     for (const auto& [flag, text] : rows) {
-      s += "  " + flag + std::string(width - flag.size() + 2, ' ') + text + "\n";
+      s.append("  ").append(flag).append(width - flag.size() + 2, ' ').append(text) += '\n';
     }
     s += "\nValues: --name value or --name=value; booleans also --name / --no-name.\n";
     return s;
