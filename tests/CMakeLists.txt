@@ -22,6 +22,23 @@ function(lbdem_add_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 120)
 endfunction()
 
+# lbdem_add_compile_fail_test(<name> SOURCE <file> EXPECT <regex>)
+# A misuse that must not compile: the test passes when compiling <file> (syntax only, with lbdem's
+# and Eigen's include paths) fails and the compiler's output matches <regex>, the text a user
+# sees (a concept's name, a static_assert's message). It fails if the file compiles, or fails to
+# compile for another reason.
+get_target_property(_lbdem_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+function(lbdem_add_compile_fail_test name)
+  cmake_parse_arguments(ARG "" "SOURCE;EXPECT" "" ${ARGN})
+  if(NOT IS_ABSOLUTE "${ARG_SOURCE}")
+    set(ARG_SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_SOURCE})
+  endif()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMPILE=${CMAKE_CXX_COMPILER};-std=c++20;-fsyntax-only;-I${PROJECT_SOURCE_DIR}/include;-isystem;${_lbdem_eigen_inc};${ARG_SOURCE}"
+            "-DEXPECT=${ARG_EXPECT}" -P ${PROJECT_SOURCE_DIR}/tests/compile_fail.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS unit)
+endfunction()
+
 # Module directories: each adds its own executables with lbdem_add_test.
 file(GLOB _lbdem_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
   ${CMAKE_CURRENT_SOURCE_DIR}/*)

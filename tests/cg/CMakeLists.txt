@@ -13,13 +13,7 @@ if(LBDEM_BUILD_EXAMPLES)
 endif()
 
 # Compile-fail checks: a wrong policy must stop compilation with the readable static_assert text.
-get_target_property(_cg_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-foreach(_case wrong_dimension not_a_kernel)
-  add_test(NAME cg.compile_fail.${_case}
-    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
-            -isystem ${_cg_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${_case}.cpp)
-endforeach()
-set_tests_properties(cg.compile_fail.wrong_dimension PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "the coordinates policy is for another dimension")
-set_tests_properties(cg.compile_fail.not_a_kernel PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "Kernel must provide name, validate")
+lbdem_add_compile_fail_test(cg.compile_fail.wrong_dimension SOURCE compile_fail/wrong_dimension.cpp
+  EXPECT "the coordinates policy is for another dimension")
+lbdem_add_compile_fail_test(cg.compile_fail.not_a_kernel SOURCE compile_fail/not_a_kernel.cpp
+  EXPECT "Kernel must provide name, validate")

@@ -2,17 +2,11 @@ lbdem_add_test(io_tests SOURCES test_cli.cpp test_csv.cpp test_json.cpp test_vtk
   test_umbrella.cpp test_checkpoint.cpp test_progress.cpp test_csv_reader.cpp)
 
 # Compile-fail tests: a misuse must be rejected by the concept, and the compiler's message must
-# name it (PASS_REGULAR_EXPRESSION), so that users see which requirement they broke.
-get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-foreach(_case IN ITEMS "cli_unsupported_type;CliValue" "vtk_unsupported_type;VtkScalar")
-  list(GET _case 0 _file)
-  list(GET _case 1 _concept)
-  add_test(NAME io.compile_fail.${_file}
-    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
-      -I${_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${_file}.cpp)
-  set_tests_properties(io.compile_fail.${_file} PROPERTIES
-    PASS_REGULAR_EXPRESSION "${_concept}" LABELS unit)
-endforeach()
+# name it, so that users see which requirement they broke.
+lbdem_add_compile_fail_test(io.compile_fail.cli_unsupported_type
+  SOURCE compile_fail/cli_unsupported_type.cpp EXPECT "CliValue")
+lbdem_add_compile_fail_test(io.compile_fail.vtk_unsupported_type
+  SOURCE compile_fail/vtk_unsupported_type.cpp EXPECT "VtkScalar")
 
 # Optional: load sample files with VTK's own readers when Debian's python3-vtk9 is installed
 # (`apt-get install -y python3-vtk9`). Configure-time probe; skipped silently otherwise.

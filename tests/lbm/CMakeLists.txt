@@ -4,13 +4,7 @@ lbdem_add_test(lbm_tests SOURCES test_collision.cpp test_poiseuille.cpp test_flu
 lbdem_add_test(lbm_validation SOURCES test_validation.cpp LABELS validation)
 
 # Compile-fail checks: the concept / static_assert messages a user sees for a wrong policy.
-get_target_property(_lbm_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-foreach(_case mrt_d3q27 not_an_operator)
-  add_test(NAME lbm.compile_fail.${_case}
-    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include
-            -isystem ${_lbm_eigen_inc} ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/${_case}.cpp)
-endforeach()
-set_tests_properties(lbm.compile_fail.mrt_d3q27 PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "no moment basis for this lattice.*for D3Q27 use BGK or TRT")
-set_tests_properties(lbm.compile_fail.not_an_operator PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "Collision must be a collision operator for this lattice")
+lbdem_add_compile_fail_test(lbm.compile_fail.mrt_d3q27 SOURCE compile_fail/mrt_d3q27.cpp
+  EXPECT "no moment basis for this lattice.*for D3Q27 use BGK or TRT")
+lbdem_add_compile_fail_test(lbm.compile_fail.not_an_operator SOURCE compile_fail/not_an_operator.cpp
+  EXPECT "Collision must be a collision operator for this lattice")
