@@ -2,8 +2,10 @@
 # Installs the Debian packages lbdem needs, only those that are missing.
 set -euo pipefail
 need=()
-for p in cmake ninja-build g++ clang libomp-dev libeigen3-dev libgtest-dev libgmock-dev \
-         libbenchmark-dev; do
+# libclang-rt-14-dev: clang's sanitizer and libFuzzer runtimes (only recommended by clang-14, so
+# a minimal install lacks it); clang-format, clang-tidy: the format and lint checks.
+for p in cmake ninja-build g++ clang libclang-rt-14-dev clang-format clang-tidy libomp-dev \
+         libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev; do
   dpkg -s "$p" >/dev/null 2>&1 || need+=("$p")
 done
 if ((${#need[@]})); then
