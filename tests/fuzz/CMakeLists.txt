@@ -20,7 +20,7 @@ foreach(_harness csv_table snapshot series vtk checkpoint json cli)
   target_link_options(${_name} PRIVATE -fsanitize=fuzzer,address,undefined)
   add_test(NAME fuzz.${_harness}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${_name}> -DSECONDS=${LBDEM_FUZZ_SECONDS}
-      -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_name} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${_name}
+      -DSEEDS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${_name} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${_name}.run
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   math(EXPR _timeout "${LBDEM_FUZZ_SECONDS} * 3 + 60")
   set_tests_properties(fuzz.${_harness} PROPERTIES LABELS fuzz TIMEOUT ${_timeout})
