@@ -1,18 +1,32 @@
 #!/usr/bin/env bash
-# Builds lbdem's tests with g++ and clang++ (warnings are errors) and runs the fast suite.
-# Long validations are excluded here; run them with: ctest --test-dir build/gcc -L validation
+# lbdem's CI (.ci/run runs exactly this), cheapest check first; any failure stops it:
+#  1. clang-format 14 on every tracked *.hpp/*.cpp (tools/check-format.sh);
+#  2. g++ Release, warnings as errors (build/gcc): everything; the fast suite;
+#  3. clang++ with AddressSanitizer and UndefinedBehaviorSanitizer at -O1 -g, warnings as errors
+#     (build/clang): everything but the two drivers that instantiate every coupling variant
+#     (drag_array, settling_sphere: 17-19 min each under clang++ -O3 on two cores), plus the
+#     reader fuzz harnesses; clang-tidy on the harnesses (tools/tidy.sh); the fast suite under
+#     the sanitizers, which includes a 20 s fuzz run per reader (ctest label fuzz).
+# The fast suite is `ctest -LE validation`; run the long validations with
+#   ctest --test-dir build/gcc -L validation --output-on-failure
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/deps.sh
+bash tools/check-format.sh
 jobs=$(nproc)
-for cc in gcc clang; do
-  if [ $cc = gcc ]; then cxx=g++; skip=""; else cxx=clang++; skip="drag_array;settling_sphere"; fi
-  # clang++ skips the two drivers that instantiate every coupling variant (17-19 min each at
-  # -O3 on two cores, which would take CI past its 30 min); g++ builds and tests them.
-  cmake -S . -B build/$cc -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=$cxx \
-        -DLBDEM_WERROR=ON -DLBDEM_BUILD_BENCHMARKS=ON -DLBDEM_BUILD_EXAMPLES=ON \
-        "-DLBDEM_SKIP_EXAMPLES=$skip"
-  cmake --build build/$cc -j "$jobs"
-done
-# Tests run once (g++ build); the clang++ build proves the code compiles warning-free there too.
+common=(-G Ninja -DLBDEM_WERROR=ON -DLBDEM_BUILD_BENCHMARKS=ON -DLBDEM_BUILD_EXAMPLES=ON)
+
+cmake -S . -B build/gcc "${common[@]}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=g++
+cmake --build build/gcc -j "$jobs"
 ctest --test-dir build/gcc -LE validation -j "$jobs" --output-on-failure --timeout 600
+
+cmake -S . -B build/clang "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
+      -DLBDEM_SANITIZE=address,undefined -DLBDEM_BUILD_FUZZERS=ON \
+      -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "-DLBDEM_SKIP_EXAMPLES=drag_array;settling_sphere"
+cmake --build build/clang -j "$jobs"
+bash tools/tidy.sh build/clang
+# Every sanitizer finding ends the process with an error (-fno-sanitize-recover=all); leaks too.
+export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1
+ctest --test-dir build/clang -LE validation -j "$jobs" --output-on-failure --timeout 600
