@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -336,6 +337,39 @@ TEST(SeriesFile, FramesReadBackAsWrittenAndACutFrameIsNotCounted) {
     FAIL();
   } catch (const lbdem::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("is not a cg series file"), std::string::npos) << e.what();
+  }
+}
+
+// Found by tests/fuzz/fuzz_cg_series_file (UBSan: null pointer passed to memcpy): a header with
+// no RVEs along an axis made every frame empty, and reading one copied into a null pointer; a
+// grid whose frame size overflows is refused too.
+TEST(SeriesFile, EmptyOrOversizedGridsAreRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / "lbdem_cg_series";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "g.cgs";
+  const Grid<2> grid = Grid<2>::make({0, 0}, {2, 1}, 0b01, 1.0);
+  FieldTable t(grid.size());
+  t.add("phi", 0);
+  {
+    SeriesWriter w(path, grid, 1, t);
+    w.write(0.0, t);
+  }
+  for (const std::uint32_t n : {0u, 0xFFFFFFFFu}) {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    for (const std::streamoff at : {32, 36, 40}) {  // n[0], n[1], n[2]
+      f.seekp(at);
+      f.write(reinterpret_cast<const char*>(&n), 4);
+    }
+    f.close();
+    try {
+      SeriesReader r(path);
+      FAIL() << "accepted a grid of " << n << "^3 RVEs";
+    } catch (const lbdem::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("an RVE grid of " + std::to_string(n) + " x "),
+                std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("is empty or too large"), std::string::npos);
+    }
   }
 }
 

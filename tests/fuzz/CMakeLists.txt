@@ -11,7 +11,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 set(LBDEM_FUZZ_SECONDS 20 CACHE STRING "Length of each ctest fuzz run, in seconds")
 
-foreach(_harness csv_table snapshot series vtk checkpoint json cli)
+foreach(_harness csv_table snapshot series cg_series_file vtk checkpoint json cli)
   set(_name fuzz_${_harness})
   add_executable(${_name} ${_name}.cpp)
   target_link_libraries(${_name} PRIVATE lbdem::lbdem lbdem_project_options)

@@ -195,6 +195,10 @@ class SeriesReader {
     require(h_.dim == 2 || h_.dim == 3, "cg::study: '", path.string(), "': dimension ", h_.dim);
     const auto ncol = detail::get<std::uint32_t>(b, 96);
     const auto nbytes = detail::get<std::uint32_t>(b, 100);
+    const double frame = 4.0 * double(h_.n[0]) * double(h_.n[1]) * double(h_.n[2]) * (1.0 + ncol);
+    require(h_.n[0] >= 1 && h_.n[1] >= 1 && h_.n[2] >= 1 && frame < 0x1p62, "cg::study: '",
+            path.string(), "': an RVE grid of ", h_.n[0], " x ", h_.n[1], " x ", h_.n[2],
+            " is empty or too large");
     header_bytes_ = 104 + static_cast<index_t>(nbytes) + 4 * static_cast<index_t>(ncol);
     require(size >= header_bytes_, "cg::study: '", path.string(), "': header cut short");
     std::vector<char> rest(static_cast<std::size_t>(header_bytes_ - 104));
