@@ -59,7 +59,7 @@ constexpr std::uint8_t checkpoint_type() {
                         : std::is_floating_point_v<T> ? 0u
                         : std::is_signed_v<T>         ? 1u
                                                       : 2u;
-  return static_cast<std::uint8_t>(kind * 16u + sizeof(T));
+  return static_cast<std::uint8_t>(std::size_t{kind} * 16u + sizeof(T));
 }
 
 inline std::string checkpoint_type_name(std::uint8_t t) {
@@ -249,7 +249,7 @@ class CheckpointReader {
     const Record& r = checked<T>(name);
     require(r.count == out.size(), "checkpoint '", path_.string(), "' record '", name, "' has ",
             r.count, " elements, the destination ", out.size());
-    std::memcpy(out.data(), data_.data() + r.offset, out.size_bytes());
+    if (!out.empty()) std::memcpy(out.data(), data_.data() + r.offset, out.size_bytes());
   }
   template <CheckpointScalar T>
   void read(std::string_view name, T& value) const {

@@ -65,15 +65,15 @@ struct XmlElement {
 
 namespace detail {
 
-/// A small non-validating XML parser: elements, attributes, text, comments, the <?xml?>
-/// declaration and the five predefined entities. Enough for VTK files.
+/// A small non-validating XML parser: elements (nested at most 256 deep), attributes, text,
+/// comments, the <?xml?> declaration and the five predefined entities. Enough for VTK files.
 class XmlParser {
  public:
   explicit XmlParser(std::string_view s) : s_(s) {}
 
   XmlElement parse_document() {
     skip_misc();
-    XmlElement root = element();
+    XmlElement root = element(0);
     skip_misc();
     if (pos_ != s_.size()) fail("text after the root element");
     return root;
@@ -121,6 +121,10 @@ class XmlParser {
         continue;
       }
       const auto semi = t.find(';', k);
+      if (semi == std::string_view::npos) {
+        throw InputError("lbdem: XML: '&' without its ';' in '" + std::string(t.substr(k, 16)) +
+                         "'");
+      }
       const std::string_view ent = t.substr(k + 1, semi - k - 1);
       if (ent == "amp")
         out += '&';
@@ -138,7 +142,8 @@ class XmlParser {
     }
     return out;
   }
-  XmlElement element() {
+  XmlElement element(int depth) {
+    if (depth > max_depth) fail("elements nested deeper than " + std::to_string(max_depth));
     if (!starts("<")) fail("expected '<'");
     ++pos_;
     XmlElement el;
@@ -181,11 +186,12 @@ class XmlParser {
         ++pos_;
         return el;
       } else {
-        el.children.push_back(element());
+        el.children.push_back(element(depth + 1));
       }
     }
   }
 
+  static constexpr int max_depth = 256;  // VTK files nest about 5 deep; bounds the recursion
   std::string_view s_;
   std::size_t pos_ = 0;
 };
@@ -390,12 +396,10 @@ inline void decode_array(const XmlElement& el, const std::string& section, const
   a.name = el.has_attribute("Name") ? el.attribute("Name") : std::string();
   a.type = el.attribute("type");
   if (el.has_attribute("NumberOfComponents")) {
-    const std::string& c = el.attribute("NumberOfComponents");
-    int n = 0;
-    const auto r = std::from_chars(c.data(), c.data() + c.size(), n);
-    require(r.ec == std::errc() && r.ptr == c.data() + c.size() && n >= 1, "VTK array '", a.name,
-            "': NumberOfComponents = '", c, "', allowed range [1, ", 2147483647, "]");
-    a.components = n;
+    const std::string& text = el.attribute("NumberOfComponents");
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), a.components);
+    require(r.ec == std::errc{} && r.ptr == text.data() + text.size() && a.components >= 1,
+            "VTK array '", a.name, "': NumberOfComponents=\"", text, "\" is not an integer >= 1");
   }
   const std::string format = el.has_attribute("format") ? el.attribute("format") : "ascii";
   const std::size_t w = lay.word();
@@ -407,14 +411,23 @@ inline void decode_array(const XmlElement& el, const std::string& section, const
       if (p == end) break;
       const char* q = p;
       while (q < end && !(*q == ' ' || *q == '\n' || *q == '\r' || *q == '\t')) ++q;
-      // Float32 text is the shortest *float* representation: read it as a float.
-      const std::string tok(p, q);
-      try {
-        a.values.push_back(a.type == "Float32" ? static_cast<double>(std::stof(tok))
-                                               : std::stod(tok));
-      } catch (const std::logic_error&) {
-        throw InputError("lbdem: VTK array '" + a.name + "': '" + tok + "' is not a number");
+      // Float32 text is the shortest *float* representation: read it as a float. from_chars
+      // reads subnormals (which the writer writes) and nan/inf; a leading '+' is skipped.
+      const char* b = (*p == '+' && q - p > 1) ? p + 1 : p;
+      double v = 0;
+      std::from_chars_result r{};
+      if (a.type == "Float32") {
+        float f = 0;
+        r = std::from_chars(b, q, f);
+        v = f;
+      } else {
+        r = std::from_chars(b, q, v);
       }
+      require(r.ec == std::errc{} && r.ptr == q, "VTK array '", a.name, "': '",
+              std::string_view(p, static_cast<std::size_t>(q - p)), "' is not a ",
+              a.type == "Float32" ? "Float32" : "number",
+              r.ec == std::errc::result_out_of_range ? " (out of range)" : "");
+      a.values.push_back(v);
       p = q;
     }
   } else if (format == "binary" && lay.zlib) {

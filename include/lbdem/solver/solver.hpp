@@ -149,11 +149,10 @@ struct DemTypes<M, true> {
 
 template <class M>
 class Solver {
-  static_assert(
-      SolverModel<M>,
-      "lbdem::solver::Solver<M>: M must be a model with `real`, `lattice`, "
-      "`contact_law`, `coupling` and `dim`, e.g. solver::Model<double, D3Q19, "
-      "BGK<D3Q19,double>, AA, dem::PaperLaw, coupling::PaperPsm> or DryModel/FluidModel");
+  static_assert(SolverModel<M>,
+                "lbdem::solver::Solver<M>: M must be a model with `real`, `lattice`, "
+                "`contact_law`, `coupling` and `dim`, e.g. solver::Model<double, D3Q19, "
+                "BGK<D3Q19,double>, AA, dem::PaperLaw, coupling::PaperPsm> or DryModel/FluidModel");
   static_assert(!M::coupling::couples || (has_fluid_v<M> && has_particles_v<M>),
                 "lbdem::solver::Solver<M>: a coupling scheme needs both a lattice and a contact "
                 "law; use coupling::None for a dry or a fluid-only model");
