@@ -29,12 +29,14 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
 #include "lbdem/core/error.hpp"
 #include "lbdem/core/parallel.hpp"
 #include "lbdem/core/types.hpp"
+#include "lbdem/coupling/scheme.hpp"
 #include "lbdem/dem/vector_ops.hpp"
 #include "lbdem/lattice/concept.hpp"
 #include "lbdem/lbm/equilibrium.hpp"
@@ -74,6 +76,31 @@ struct BounceBack {
   /// The coupling state a solver holds for this scheme.
   template <lattice::Lattice L, Real T>
   using state = BounceBackCoupling<L, T, BounceBack>;
+
+  /// Moving particles: the smallest base τ at which every measured settling run held, and the
+  /// operator that failed at every τ measured but the largest. Measured on ten Cate et al. 2002's
+  /// E3 and E4 spheres at 8 and 12 cells/d (docs/validation-coupling.md, "Bounce-back with moving
+  /// particles"): with BGK and MRT every run at τ ≥ 0.603 reached the floor, and runs diverged
+  /// (the particle or the fluid beyond the lattice speed, within 100–2100 steps) at τ up to
+  /// 0.583; with TRT 9 of 12 runs diverged, up to τ = 0.624. Fixed particles (drag arrays) run at
+  /// any τ.
+  static constexpr double min_tau_moving = 0.6;
+  static void check(const CouplingContext& c) {
+    if (!c.free_particles || c.allow_unstable) return;
+    const std::string_view op = c.collision;
+    require(op != "trt",
+            "lbdem: bounce-back coupling with moving particles and the TRT operator diverged in 9 "
+            "of 12 settling runs (ten Cate E3/E4, tau up to 0.624; docs/validation-coupling.md): "
+            "use BGK or MRT with tau >= ",
+            min_tau_moving, ", or a PSM scheme (or set Settings::allow_unstable_coupling)");
+    require(c.tau >= min_tau_moving,
+            "lbdem: bounce-back coupling with moving particles needs tau >= ", min_tau_moving,
+            " (measured: settling runs diverged at tau up to 0.583, none at tau >= "
+            "0.603; docs/validation-coupling.md); tau = ",
+            c.tau,
+            ": raise the lattice speed or the resolution's viscosity, or use a PSM scheme (or set "
+            "Settings::allow_unstable_coupling to run it anyway)");
+  }
 };
 
 /// The fluid's hook for bounce-back: none. The fluid sweeps the solid nodes too, as scratch, in
@@ -82,7 +109,7 @@ struct BounceBack {
 /// vector loop and the plain static schedule. Skipping the solid nodes instead
 /// (`BounceBackSkippingHook`, CellKind::skipped) cuts the rows into short runs: that sweep took
 /// 1.06–1.32× the plain fluid step against 1.01–1.14× swept (48³, 20 % solid:
-/// docs/performance-coupling.md, session 10). The fluid cells' populations are the same either
+/// docs/performance-coupling.md). The fluid cells' populations are the same either
 /// way (`BounceBack.SweptSolidNodesMatchSkippedOnes*`).
 template <lattice::Lattice L, Real T, class Scheme>
 struct BounceBackHook {
@@ -142,7 +169,7 @@ class BounceBackCoupling {
   /// links write stay with the core that swept them; worth it only while the populations stay in
   /// cache between the sweep and the links (48³ at two threads: step 9–28 % shorter), since a bed
   /// in one thread's rows is then bounced by that thread alone (96³: step 20–30 % longer).
-  /// Results are identical either way. docs/performance-coupling.md, session 11.
+  /// Results are identical either way (docs/performance-coupling.md).
   enum class LinkThreads { by_particle, by_sweep_row };
   void set_link_threads(LinkThreads t) { link_threads_ = t; }
   [[nodiscard]] LinkThreads link_threads() const { return link_threads_; }

@@ -1,0 +1,73 @@
+// Bounce-back with moving particles refuses, up front and with the reason, the regime in which
+// the settling study measured it to diverge (BounceBack::check; the runs are tabulated in
+// docs/validation-coupling.md): a base τ below 0.6 with BGK or MRT, and the TRT operator.
+// Fixed particles, and a run the user asked for with Settings::allow_unstable_coupling, pass.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "lbdem/lbm.hpp"
+#include "lbdem/solver.hpp"
+
+namespace {
+using namespace lbdem;
+using lattice::D3Q19;
+using BB = coupling::BounceBack<coupling::ForceWen>;
+template <class C>
+using Model = solver::Model<double, D3Q19, C, lbm::AA, dem::PaperLaw, BB>;
+
+using Bgk = lbm::BGK<D3Q19, double>;
+using Mrt = lbm::MRT<D3Q19, double>;
+using Trt = lbm::TRT<D3Q19, double>;
+
+constexpr int kBox = 16;
+
+/// A glass sphere (ρ_s/ρ_f = 2.5, radius 4 cells) at the centre of a periodic box of fluid at rest.
+template <class C>
+std::string refusal(double tau, bool fixed, bool allow_unstable = false) {
+  const double dx = 1e-3, nu = 1e-6;
+  dem::Domain<double, 3> b;
+  b.lo = Vec<double, 3>::Zero();
+  b.hi = Vec<double, 3>::Constant(kBox * dx);
+  b.periodic = {true, true, true};
+  lbm::Domain<3> d;
+  d.size = {kBox, kBox, kBox};
+  for (int f = 0; f < 6; ++f) d.set(lbm::Face(f), lbm::FaceCondition::periodic());
+  try {
+    solver::Solver<Model<C>> s(b, d, {dx, (tau - 0.5) / 3 * dx * dx / nu, 1000}, C(tau));
+    s.settings.allow_unstable_coupling = allow_unstable;
+    dem::Material<double> m;
+    m.density = 2500;
+    m.stiffness = 1e-3;
+    const int mat = s.dem().add_material(m);
+    const double c = kBox * dx / 2;
+    s.dem().add_particle(Vec<double, 3>(c, c, c), Vec<double, 3>::Zero(), 4 * dx, mat);
+    if (fixed) s.dem().particles.fix(0);
+    s.initialize();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(BounceBackRegime, MovingParticlesBelowTheMeasuredTauAreRefused) {
+  const std::string why = refusal<Bgk>(0.55, false);
+  EXPECT_NE(why.find("needs tau >= 0.6"), std::string::npos) << why;
+  EXPECT_NE(why.find("tau = 0.55"), std::string::npos) << why;
+  EXPECT_NE(refusal<Mrt>(0.58, false).find("needs tau >= 0.6"), std::string::npos);
+  EXPECT_EQ(refusal<Bgk>(0.6, false), "");
+  EXPECT_EQ(refusal<Mrt>(0.8, false), "");
+}
+
+TEST(BounceBackRegime, TrtWithMovingParticlesIsRefused) {
+  const std::string why = refusal<Trt>(0.8, false);
+  EXPECT_NE(why.find("TRT operator diverged"), std::string::npos) << why;
+}
+
+TEST(BounceBackRegime, FixedParticlesOrAnExplicitRequestRunAnyTau) {
+  EXPECT_EQ(refusal<Bgk>(0.52, true), "");
+  EXPECT_EQ(refusal<Trt>(0.52, true), "");
+  EXPECT_EQ(refusal<Bgk>(0.52, false, /*allow_unstable=*/true), "");
+}
+
+}  // namespace
