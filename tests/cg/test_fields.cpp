@@ -1,4 +1,4 @@
-// CG fields on configurations with known answers (DESIGN.md §7, §9; issue 5): lattices (φ for
+// CG fields on configurations with known answers (docs/design.md §7, §9): lattices (φ for
 // every kernel), homogeneous shear (γ̇, T = 0), fluctuations of known variance (T, kinetic
 // stress), contact stress of two particles, a packing at rest under gravity (momentum balance and
 // P = weight above), conservation of mass and momentum, SI vs cgs invariance, bad input.

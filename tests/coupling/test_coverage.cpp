@@ -119,11 +119,11 @@ double worst_volume_error(double cells_per_diameter, int samples = 12) {
   return worst;
 }
 
-// Issue 4: "the sum over cells equals the particle volume within one cell volume from 0.5 to 40
-// cells per diameter (test at random sub-cell positions)".
+// The requirement: the sum over cells equals the particle volume within one cell volume from 0.5
+// to 40 cells per diameter (tested at random sub-cell positions).
 TEST(PlaneCut, VolumeWithinOneCellFromHalfToFortyCellsPerDiameter) {
   for (double dpc : {0.5, 1.0, 2.0, 3.0, 6.0, 8.0, 12.0, 16.0, 24.0, 40.0}) {
-    // The measured worst errors are ≤ 0.3 (3D) and ≤ 0.26 (2D); the bound is the issue's.
+    // The measured worst errors are ≤ 0.3 (3D) and ≤ 0.26 (2D); the bound is the requirement's.
     EXPECT_LT((worst_volume_error<PlaneCut, 3>(dpc)), 1.0) << dpc << " cells per diameter, 3D";
     EXPECT_LT((worst_volume_error<PlaneCut, 2>(dpc)), 1.0) << dpc << " cells per diameter, 2D";
   }

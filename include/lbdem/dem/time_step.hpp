@@ -1,5 +1,5 @@
 #pragma once
-// Contact times and stable steps for the DEM guards (DESIGN.md §6), in the model's real type.
+// Contact times and stable steps for the DEM guards (docs/design.md §6), in the model's real type.
 // The formulas live once, in lbdem/units/dem_step.hpp (units::formula); these are the DEM
 // module's names for them.
 //   Hooke:  t_c = π / (ω0 √(1−ζ²)), ω0 = √(k/m*), ζ the damping ratio; velocity Verlet with a

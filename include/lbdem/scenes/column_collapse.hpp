@@ -1,5 +1,5 @@
 #pragma once
-// The granular column collapse scene (DESIGN.md §8): a column of width L_i and height H_i held
+// The granular column collapse scene (docs/design.md §8): a column of width L_i and height H_i held
 // behind a gate at x = L_i against the back wall x = 0, on a floor, in a tank of length
 // `tank_length`; 2D disks, or 3D spheres in a slab periodic across its width (axis y). The
 // vertical axis is the last one. The column is made by depositing a jittered lattice under

@@ -1,5 +1,5 @@
 #pragma once
-// The model struct a Solver is composed from: one type per slot (DESIGN.md §3).
+// The model struct a Solver is composed from: one type per slot (docs/design.md §3).
 //
 //   using M = solver::Model<double, lattice::D3Q19, lbm::BGK<lattice::D3Q19, double>, lbm::AA,
 //                           dem::PaperLaw, coupling::PaperPsm>;

@@ -1,7 +1,7 @@
 #pragma once
 // Solver<Model>: fluid + particles + coupling + DEM sub-cycling, composed at compile time.
 //
-// One coupled step (DESIGN.md §5), Δt the LBM step:
+// One coupled step (docs/design.md §5), Δt the LBM step:
 //   1. map the particles to the lattice (physical → lattice units; the centre of cell (0,0,0) is
 //      at lo + Δx/2, lo the DEM domain's lower corner): coverage, solid velocity u_p + ω × r;
 //   2. one fluid step with the coupling's hook inside the collide–stream sweep (PSM: the solid
@@ -68,7 +68,7 @@ struct Settings {
   GravityMode gravity_mode = GravityMode::buoyancy;
   long dem_substeps = 0;                ///< 0: n = ceil(Δt / Δt_DEM) from the contact time
   double dem_step_fraction = 1.0 / 20;  ///< Δt_DEM = fraction × t_c (Hooke)
-  double min_cells_per_diameter = 6;    ///< warn below (DESIGN.md §6)
+  double min_cells_per_diameter = 6;    ///< warn below (docs/design.md §6)
   double min_density_ratio = 1.0;       ///< refuse ρ_s/ρ_f below (see docs/guide-coupling.md)
   /// Virtual mass C_m (Schwarz, Kempe & Fröhlich 2015): particles are integrated with inertia
   /// m + C_m ρ_f V (rotation: I (1 + C_m ρ_f V / m)) and receive C_m ρ_f V a back, a their
