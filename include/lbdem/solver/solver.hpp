@@ -505,6 +505,11 @@ class Solver {
       st_.radii[i] = T(double(P.radius[i]) * settings.hydrodynamic_radius_ratio * inv_dx);
       vec v = P.velocity(ii);
       ang w = P.omega(ii);
+      // A diverged coupling shows first in the particles: stop with the step and the particle,
+      // before the scheme maps a non-finite centre.
+      if (!(st_.centres[i].allFinite() && v.allFinite() && w.allFinite())) [[unlikely]]
+        throw StabilityError(steps_, message("particle ", i),
+                             "non-finite position, velocity or spin: the coupled step diverged");
       if constexpr (lag) {
         vec vh;
         ang wh;
