@@ -16,7 +16,9 @@
 //   cg/            with --cg-every: the paper's RVE fields and probes in time (docs/guide-cg.md)
 //
 // Defaults: a small column (L_i = 3 cm, A = 1.33) in a 2D 15 cm tank at 7 cells per mean diameter,
-// in the paper's most viscous fluid (η_f = 0.5 g/(cm s)), 0.5 s of flow. The paper's column is
+// in the paper's most viscous fluid (η_f = 0.5 g/(cm s)), 0.5 s of flow, with the paper's coupling
+// (--scheme paper: at the collapse's τ ≈ 0.56 its drag is the closest of the PSM schemes,
+// docs/validation-coupling.md). The paper's column is
 //   collapse --length 0.09 --tank-length 0.38 --t-end 3
 // and a thin 3D slab is --dim 3 (cost: ~ (slab width / Δx) × the 2D run, with D3Q19).
 #include "../common/column_options.hpp"

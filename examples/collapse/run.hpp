@@ -33,14 +33,14 @@ struct Run {
   double viscosity = 0.05;        // dynamic, Pa s: the paper's most viscous case, 0.5 g/(cm s)
   double fluid_density = 1000;
   std::string collision = "bgk";
-  std::string scheme = "psm";
+  std::string scheme = "paper";
   double smagorinsky = 0.0;
   double hydro_radius = 0;  // fluid radius / contact radius; 0: 0.8 in 2D, 1 in 3D
   double t_end = 0.5;
   double csv_every = 0.005;
   double vtk_every = 0.05;
   double snapshot_every = 0;  // particle + contact CSV snapshots for lbdem-cg (0: none)
-  double cg_every = 0;        // in-run coarse graining into out/cg (0: none)
+  double cg_every = 0.01;     // in-run coarse graining into out/cg (0: none)
   std::vector<std::string> probes;
   std::string out = "out/collapse";
   io::Json inputs;  // the command line's values (summary.json)
