@@ -6,7 +6,8 @@
 #     (build/clang): everything but the two drivers that instantiate every coupling variant
 #     (drag_array, settling_sphere: 17-19 min each under clang++ -O3 on two cores), plus the
 #     reader fuzz harnesses; clang-tidy on the harnesses (tools/tidy.sh); the fast suite under
-#     the sanitizers, which includes a 20 s fuzz run per reader (ctest label fuzz).
+#     the sanitizers, which includes a 20 s fuzz run per reader (ctest label fuzz), without the
+#     driver simulations (label driver_run: minutes each at -O1 under ASan; g++ runs them).
 # The fast suite is `ctest -LE validation`; run the long validations with
 #   ctest --test-dir build/gcc -L validation --output-on-failure
 set -euo pipefail
@@ -29,4 +30,4 @@ bash tools/tidy.sh build/clang
 # Every sanitizer finding ends the process with an error (-fno-sanitize-recover=all); leaks too.
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1
-ctest --test-dir build/clang -LE validation -j "$jobs" --output-on-failure --timeout 600
+ctest --test-dir build/clang -LE "validation|driver_run" -j "$jobs" --output-on-failure --timeout 600

@@ -1,4 +1,7 @@
 # Smoke tests of the main job's driver: a short run writes its outputs; bad flags fail clearly.
+# The tests that run a driver's simulation also carry the label driver_run: the sanitizer build
+# (tools/test.sh) leaves them out, since at -O1 under ASan they take minutes each; the g++ build
+# runs them, and the library code they call is under the sanitizers through the unit tests.
 if(NOT LBDEM_BUILD_EXAMPLES)
   return()
 endif()
@@ -11,7 +14,7 @@ add_test(NAME examples.collapse.bad_value COMMAND collapse --cells-per-diameter 
 set_tests_properties(examples.collapse.unknown_flag PROPERTIES WILL_FAIL TRUE LABELS unit)
 set_tests_properties(examples.collapse.bad_value PROPERTIES
   PASS_REGULAR_EXPRESSION "--cells-per-diameter = 1 must be >= 2" LABELS unit)
-set_tests_properties(examples.collapse.short_run PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(examples.collapse.short_run PROPERTIES LABELS "unit;driver_run" TIMEOUT 300)
 # The paper's tank has side walls: a 3D column between frictional walls (no-slip for the fluid,
 # so particles and fluid agree that y is closed) on a rough base of fixed grains.
 add_test(NAME examples.collapse.channel_rough_base
@@ -19,7 +22,7 @@ add_test(NAME examples.collapse.channel_rough_base
           --length 0.015 --aspect 1 --tank-length 0.045 --slab-width 4 --vtk-every 0
           --out ${CMAKE_CURRENT_BINARY_DIR}/collapse_channel)
 set_tests_properties(examples.collapse.channel_rough_base PROPERTIES
-  PASS_REGULAR_EXPRESSION "run-out \\(L_f - L_i\\)/L_i = " LABELS unit TIMEOUT 300)
+  PASS_REGULAR_EXPRESSION "run-out \\(L_f - L_i\\)/L_i = " LABELS "unit;driver_run" TIMEOUT 300)
 
 # Rondon, Pouliquen & Aussillous 2011 (Phys. Fluids 23:073301): a submerged column prepared loose
 # runs out further than the same column prepared dense (dense ≈ half the loose run-out). Two
@@ -40,7 +43,7 @@ function(lbdem_collapse_completes name labels timeout)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/collapse_completes.cmake)
   set_tests_properties(examples.collapse.${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
 endfunction()
-lbdem_collapse_completes(paper_2d_short unit 600 --scheme paper --t-end 0.05)
+lbdem_collapse_completes(paper_2d_short "unit;driver_run" 600 --scheme paper --t-end 0.05)
 foreach(eta 0.05 0.01 0.001)
   lbdem_collapse_completes(paper_2d_eta${eta} validation 3600 --scheme paper --viscosity ${eta})
   lbdem_collapse_completes(paper_slab_eta${eta} validation 7200 --scheme paper --viscosity ${eta}
@@ -50,7 +53,7 @@ endforeach()
 # The copyable example runs (a bead settles through oil: its speed approaches the terminal one).
 add_test(NAME examples.hello_coupled.runs COMMAND hello_coupled
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(examples.hello_coupled.runs PROPERTIES LABELS unit TIMEOUT 600
+set_tests_properties(examples.hello_coupled.runs PROPERTIES LABELS "unit;driver_run" TIMEOUT 600
   PASS_REGULAR_EXPRESSION "t = 0.300 s  z = 0.00[0-9]+ m  v = -0.0[5-9][0-9]+ m/s")
 
 # The paper's configuration settles ten Cate et al.'s sphere, case E2 (Re 4.1), to a terminal
