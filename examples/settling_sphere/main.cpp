@@ -43,6 +43,7 @@ struct Options {
   double end_time = 0, stiffness = 1e3, restitution = 0.5;
   long dem_substeps = 0, output_every = 10;
   double added_mass = 0, min_density_ratio = -1, initial_velocity = 0;
+  bool allow_unstable_coupling = false;
   std::string geometry = "box";
   long period_cells = 16, steps = 3000;  // periodic geometry
   double target_speed = 2e-3;
@@ -98,6 +99,7 @@ int run(const Options& o, io::Json summary, MakeCollision make_collision) {
   s.gravity = Vec<T, 3>(0, 0, T(-o.gravity));
   s.settings.dem_substeps = o.dem_substeps;
   s.settings.added_mass_coefficient = o.added_mass;
+  s.settings.allow_unstable_coupling = o.allow_unstable_coupling;
   if (o.min_density_ratio >= 0)
     s.settings.min_density_ratio = s.settings.min_density_ratio_added_mass = o.min_density_ratio;
   // A light sphere rises: velocities are reported along the buoyant weight (sgn = −1: up).
@@ -323,6 +325,9 @@ int main(int argc, char** argv) {
                "virtual mass coefficient C_m (0: off; 0.5 for a sphere), Schwarz et al. 2015");
     cli.option("--min-density-ratio", o.min_density_ratio,
                "override the solver's density-ratio guard (< 0: its default limits)");
+    cli.option("--allow-unstable-coupling", o.allow_unstable_coupling,
+               "run a regime the coupling scheme refuses (bounce-back with moving particles at "
+               "tau < 0.6 or TRT; the MechSys operator with the current solid velocity)");
     cli.option("--initial-velocity", o.initial_velocity,
                "release speed along the buoyant weight m/s (box geometry)");
     cli.choice("--geometry", o.geometry, {"box", "periodic"},
