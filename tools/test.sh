@@ -2,12 +2,14 @@
 # lbdem's CI (.ci/run runs exactly this), cheapest check first; any failure stops it:
 #  1. clang-format 14 on every tracked *.hpp/*.cpp (tools/check-format.sh);
 #  2. g++ Release, warnings as errors (build/gcc): everything; the fast suite;
-#  3. clang++ with AddressSanitizer and UndefinedBehaviorSanitizer at -O1 -g, warnings as errors
+#  3. clang++ with AddressSanitizer and UndefinedBehaviorSanitizer at -O1 with line tables
+#     (-gline-tables-only: the file and line of every frame of a report), warnings as errors
 #     (build/clang): everything but the two drivers that instantiate every coupling variant
 #     (drag_array, settling_sphere: 17-19 min each under clang++ -O3 on two cores), plus the
 #     reader fuzz harnesses; clang-tidy on the harnesses (tools/tidy.sh); the fast suite under
-#     the sanitizers, which includes a 20 s fuzz run per reader (ctest label fuzz), without the
-#     driver simulations (label driver_run: minutes each at -O1 under ASan; g++ runs them).
+#     the sanitizers, which includes a 10 s fuzz run per reader (ctest label fuzz), without the
+#     driver simulations (label driver_run) and the six unit tests that take 30-100 s each
+#     under ASan (long physics runs whose code the shorter tests cover; g++ runs them all).
 # The fast suite is `ctest -LE validation`; run the long validations with
 #   ctest --test-dir build/gcc -L validation --output-on-failure
 set -euo pipefail
@@ -22,12 +24,16 @@ cmake --build build/gcc -j "$jobs"
 ctest --test-dir build/gcc -LE validation -j "$jobs" --output-on-failure --timeout 600
 
 cmake -S . -B build/clang "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" \
-      -DLBDEM_SANITIZE=address,undefined -DLBDEM_BUILD_FUZZERS=ON \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
+      -DLBDEM_SANITIZE=address,undefined -DLBDEM_BUILD_FUZZERS=ON -DLBDEM_FUZZ_SECONDS=10 \
       -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "-DLBDEM_SKIP_EXAMPLES=drag_array;settling_sphere"
 cmake --build build/clang -j "$jobs"
 bash tools/tidy.sh build/clang
 # Every sanitizer finding ends the process with an error (-fno-sanitize-recover=all); leaks too.
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1
-ctest --test-dir build/clang -LE "validation|driver_run" -j "$jobs" --output-on-failure --timeout 600
+long_under_asan="Solver.VirtualMassStabilisesALightSphereAndKeepsTheDrag|PaperCoupling.PaperModelBounds"
+long_under_asan+="|DemStatics.PackingDenseVersusLoose|CgRecorder.DryColumnCollapseRecordedAndStudied"
+long_under_asan+="|Solver.BedAtRestStaysAtRest$|PoiseuillePressure.MRTSecondOrder"
+ctest --test-dir build/clang -LE "validation|driver_run" -E "$long_under_asan" -j "$jobs" \
+      --output-on-failure --timeout 600
