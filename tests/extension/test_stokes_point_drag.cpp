@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 
+#include "../support/periodic_box.hpp"
 #include "lbdem/lbm.hpp"
 #include "lbdem/solver.hpp"
 #include "stokes_point_drag.hpp"
@@ -34,19 +35,8 @@ struct Scene {
     const double c = kBox * kDx / 2;
     s.dem().add_particle(Vec<double, 3>(c, c, c), Vec<double, 3>(0.01, 0, 0), diameter / 2, mat);
   }
-  static dem::Domain<double, 3> box() {
-    dem::Domain<double, 3> b;
-    b.lo = Vec<double, 3>::Zero();
-    b.hi = Vec<double, 3>::Constant(kBox * kDx);
-    b.periodic = {true, true, true};
-    return b;
-  }
-  static lbm::Domain<3> fluid_domain() {
-    lbm::Domain<3> d;
-    d.size = {kBox, kBox, kBox};
-    for (int f = 0; f < 6; ++f) d.set(lbm::Face(f), lbm::FaceCondition::periodic());
-    return d;
-  }
+  static dem::Domain<double, 3> box() { return lbdem_test::periodic_dem_box(kBox, kDx); }
+  static lbm::Domain<3> fluid_domain() { return lbdem_test::periodic_fluid_domain(kBox); }
 };
 
 TEST(ExtensionCoupling, PointParticleRelaxesAtTheStokesResponseTime) {

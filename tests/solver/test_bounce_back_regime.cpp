@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "../support/periodic_box.hpp"
 #include "lbdem/lbm.hpp"
 #include "lbdem/solver.hpp"
 
@@ -41,19 +42,8 @@ struct Sphere {
     if (fixed) s.dem().particles.fix(0);
     s.initialize();
   }
-  static dem::Domain<double, 3> box() {
-    dem::Domain<double, 3> b;
-    b.lo = Vec<double, 3>::Zero();
-    b.hi = Vec<double, 3>::Constant(kBox * dx);
-    b.periodic = {true, true, true};
-    return b;
-  }
-  static lbm::Domain<3> fluid_domain() {
-    lbm::Domain<3> d;
-    d.size = {kBox, kBox, kBox};
-    for (int f = 0; f < 6; ++f) d.set(lbm::Face(f), lbm::FaceCondition::periodic());
-    return d;
-  }
+  static dem::Domain<double, 3> box() { return lbdem_test::periodic_dem_box(kBox, dx); }
+  static lbm::Domain<3> fluid_domain() { return lbdem_test::periodic_fluid_domain(kBox); }
 };
 
 template <class C>

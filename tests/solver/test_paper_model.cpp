@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/periodic_box.hpp"
 #include "lbdem/lbm.hpp"
 #include "lbdem/solver.hpp"
 
@@ -183,19 +184,8 @@ struct Sphere {
     s.fluid().initialize(1.0, {u0, 0, 0});
     s.initialize();
   }
-  static dem::Domain<double, 3> box() {
-    dem::Domain<double, 3> b;
-    b.lo = Vec<double, 3>::Zero();
-    b.hi = Vec<double, 3>::Constant(kBox * 1e-3);
-    b.periodic = {true, true, true};
-    return b;
-  }
-  static lbm::Domain<3> fluid_domain() {
-    lbm::Domain<3> d;
-    d.size = {kBox, kBox, kBox};
-    for (int f = 0; f < 6; ++f) d.set(lbm::Face(f), lbm::FaceCondition::periodic());
-    return d;
-  }
+  static dem::Domain<double, 3> box() { return lbdem_test::periodic_dem_box(kBox, 1e-3); }
+  static lbm::Domain<3> fluid_domain() { return lbdem_test::periodic_fluid_domain(kBox); }
   static solver::FluidUnits units() {
     const double dx = 1e-3, nu = 1e-6;
     return {dx, (kTau - 0.5) / 3 * dx * dx / nu, 1000};
