@@ -25,6 +25,7 @@
 #include "lbdem/core/types.hpp"
 #include "lbdem/lattice/concept.hpp"
 #include "lbdem/lbm/boundary.hpp"
+#include "lbdem/lbm/boundary_copies.hpp"
 #include "lbdem/lbm/collision/concept.hpp"
 #include "lbdem/lbm/domain.hpp"
 #include "lbdem/lbm/equilibrium.hpp"
@@ -33,6 +34,7 @@
 #include "lbdem/lbm/hook.hpp"
 #include "lbdem/lbm/limiter.hpp"
 #include "lbdem/lbm/monitor.hpp"
+#include "lbdem/lbm/stability_scan.hpp"
 #include "lbdem/lbm/streaming.hpp"
 #include "lbdem/lbm/unroll.hpp"
 
@@ -96,7 +98,7 @@ class Fluid {
     data_.reset(static_cast<T*>(::operator new[](total * sizeof(T), std::align_val_t{64})));
     size_ = total;
     const BoundaryLinks links = build_links<L>(grid_, domain_, fluid_);
-    for (int p = 0; p < 2; ++p) compile_links(links, p);
+    for (int p = 0; p < 2; ++p) copies_.compile(links, p, grid_.stride(), nb_.data());
     initialize(1.0, {0, 0, 0});
   }
 
@@ -155,7 +157,7 @@ class Fluid {
       total_tally_ += last_tally_;
     }
     parity_ = 1 - parity_;
-    apply_links();
+    copies_.apply(data_.get(), parity_);
     ++step_;
     if (monitor_.every > 0 && step_ % monitor_.every == 0) check();
   }
@@ -265,29 +267,6 @@ class Fluid {
   struct Deleter {
     void operator()(T* p) const { ::operator delete[](p, std::align_val_t{64}); }
   };
-  struct CopyEntry {
-    index_t dst;
-    index_t src;
-    T add;
-  };
-  /// Copy entries dst + k s <- src + k s (+ add), k < len: a face's links along a row (s = 1)
-  /// or a column (s = the row pitch), one loop instead of one 24-byte entry per population.
-  struct CopyRun {
-    index_t dst;
-    index_t src;
-    index_t stride;
-    index_t len;
-    T add;
-  };
-  struct OpenEntry {
-    index_t dst;
-    index_t xf;
-    int i;
-    bool pressure;
-    T rho;
-    T u[D];
-  };
-
   void build_mask_and_runs() {
     const auto n = grid_.sizes();
     fluid_.assign(static_cast<std::size_t>(grid_.padded_cells()), 0);
@@ -307,88 +286,6 @@ class Fluid {
         }
       }
     require(fluid_count_ > 0, "the domain has no fluid cells (the solid callback covers it all)");
-  }
-
-  void compile_links(const BoundaryLinks& links, int p) {
-    // Links feed step p: they write the slots step p reads, from the slots step 1-p wrote.
-    index_t rd[Q], wr[Q], rd_prev[Q], wr_prev[Q];
-    Streaming::template offsets<L>(p, grid_.stride(), nb_.data(), rd, wr);
-    Streaming::template offsets<L>(1 - p, grid_.stride(), nb_.data(), rd_prev, wr_prev);
-    auto& copies = copies_[static_cast<std::size_t>(p)];
-    auto& opens = opens_[static_cast<std::size_t>(p)];
-    std::vector<CopyEntry> entries;
-    entries.reserve(links.copies.size());
-    for (const CopyLink& l : links.copies)
-      entries.push_back({rd[l.i] + l.x, wr_prev[l.j] + l.y, T(l.add)});
-    // Runs of entries whose destination and source advance by the same stride, with the same
-    // wall term. Every copy writes a slot no other copy reads (they read post-collision slots
-    // and write the ones the next step reads), so the order is free.
-    std::sort(entries.begin(), entries.end(),
-              [](const CopyEntry& a, const CopyEntry& b) { return a.dst < b.dst; });
-    for (std::size_t k = 0; k < entries.size();) {
-      CopyRun run{entries[k].dst, entries[k].src, 1, 1, entries[k].add};
-      std::size_t m = k + 1;
-      if (m < entries.size()) run.stride = entries[m].dst - run.dst;
-      while (m < entries.size() && entries[m].add == run.add &&
-             entries[m].dst - entries[m - 1].dst == run.stride &&
-             entries[m].src - entries[m - 1].src == run.stride)
-        ++m, ++run.len;
-      copies.push_back(run);
-      k = m;
-    }
-    copy_count_[static_cast<std::size_t>(p)] = static_cast<index_t>(entries.size());
-    for (const OpenLink& l : links.opens) {
-      OpenEntry e{rd[l.i] + l.x, l.xf, l.i, l.pressure, T(l.rho), {}};
-      for (int a = 0; a < D; ++a) e.u[a] = T(l.u[static_cast<std::size_t>(a)]);
-      opens.push_back(e);
-    }
-    for (int i = 0; i < Q; ++i)
-      written_prev_[static_cast<std::size_t>(p)][static_cast<std::size_t>(i)] = wr_prev[i];
-  }
-
-  /// Fills the incoming boundary populations for the step of the current parity.
-  void apply_links() {
-    T* const f = data_.get();
-    const auto& copies = copies_[static_cast<std::size_t>(parity_)];
-    const auto& opens = opens_[static_cast<std::size_t>(parity_)];
-    const auto& wp = written_prev_[static_cast<std::size_t>(parity_)];
-    parallel_for_work(static_cast<index_t>(copies.size()),
-                      copy_count_[static_cast<std::size_t>(parity_)], [&](index_t k) {
-                        const CopyRun& e = copies[static_cast<std::size_t>(k)];
-                        T* const d = f + e.dst;
-                        const T* const s = f + e.src;
-                        if (e.stride == 1) {
-#pragma omp simd
-                          for (index_t m = 0; m < e.len; ++m) d[m] = s[m] + e.add;
-                        } else {
-                          for (index_t m = 0; m < e.len; ++m)
-                            d[m * e.stride] = s[m * e.stride] + e.add;
-                        }
-                      });
-    if (opens.empty()) return;
-    // Open links read only post-collision slots of fluid cells and write only slots that fluid
-    // cells read from outside, so the two sets never overlap and the order does not matter.
-    parallel_for_work(static_cast<index_t>(opens.size()), 8 * static_cast<index_t>(opens.size()),
-                      [&](index_t k) {
-                        const OpenEntry& e = opens[static_cast<std::size_t>(k)];
-                        T post[Q];
-                        T rho = 0;
-                        T j[D] = {};
-                        for (int i = 0; i < Q; ++i) {
-                          post[i] = f[wp[static_cast<std::size_t>(i)] + e.xf];
-                          rho += post[i];
-                          for (int a = 0; a < D; ++a) j[a] += T(L::c[i][a]) * post[i];
-                        }
-                        T uf[D];
-                        for (int a = 0; a < D; ++a) uf[a] = j[a] / rho;
-                        const T usq_f = squared_speed<L, T>(uf);
-                        const T rho_g = e.pressure ? e.rho : rho;
-                        T ug[D];
-                        for (int a = 0; a < D; ++a) ug[a] = e.pressure ? uf[a] : e.u[a];
-                        const T usq_g = squared_speed<L, T>(ug);
-                        f[e.dst] = equilibrium<L, T>(e.i, rho_g, ug, usq_g) + post[e.i] -
-                                   equilibrium<L, T>(e.i, rho, uf, usq_f);
-                      });
   }
 
   // clang reports operators it cannot vectorize under `omp simd` (e.g. the LES wrapper's sqrt)
@@ -616,67 +513,13 @@ class Fluid {
   }
 
   void check() {
-    struct Bad {
-      index_t cell = -1;
-      int why = 0;  // 1 rho not finite, 2 rho <= 0, 3 u not finite, 4 too fast
-      T value = 0;
-    };
-    const index_t nr = static_cast<index_t>(runs_.size());
-    std::vector<Bad> bad(static_cast<std::size_t>(nr));
-    std::vector<T> vmax(static_cast<std::size_t>(nr), T(0));
-    std::vector<index_t> where(static_cast<std::size_t>(nr), -1);
-    const T umax = T(monitor_.max_speed);
-    parallel_for_work(nr, fluid_count_, [&](index_t r) {
-      const Run run = runs_[static_cast<std::size_t>(r)];
-      T vm = 0;
-      for (index_t c = run.begin; c < run.end; ++c) {
-        const Macro<T, D> m = macro(c);
-        T u2 = 0;
-        for (int a = 0; a < D; ++a)
-          u2 += m.u[static_cast<std::size_t>(a)] * m.u[static_cast<std::size_t>(a)];
-        const T s = std::sqrt(u2);
-        int why = 0;
-        if (!std::isfinite(m.rho))
-          why = 1;
-        else if (m.rho <= 0)
-          why = 2;
-        else if (!std::isfinite(s))
-          why = 3;
-        else if (s > umax)
-          why = 4;
-        if (why) {
-          bad[static_cast<std::size_t>(r)] = {c, why, why == 4 ? s : m.rho};
-          return;
-        }
-        if (s > vm) {
-          vm = s;
-          where[static_cast<std::size_t>(r)] = c;
-        }
-      }
-      vmax[static_cast<std::size_t>(r)] = vm;
-    });
-    for (index_t r = 0; r < nr; ++r) {
-      const Bad& b = bad[static_cast<std::size_t>(r)];
-      if (b.why == 0) continue;
-      const auto p = grid_.coords(b.cell);
-      std::string place = D == 3 ? message("cell (", p[0], ", ", p[1], ", ", p[2], ")")
-                                 : message("cell (", p[0], ", ", p[1], ")");
-      std::string cause;
-      switch (b.why) {
-        case 1:
-          cause = "density is not finite";
-          break;
-        case 2:
-          cause = message("density ", b.value, " is not positive");
-          break;
-        case 3:
-          cause = "velocity is not finite";
-          break;
-        default:
-          cause = message("lattice speed |u| = ", b.value, " exceeds the limit ",
-                          monitor_.max_speed, " (Ma = ", b.value * std::sqrt(3.0),
-                          "); lower the velocity or raise the resolution/tau");
-      }
+    const auto scan = scan_stability<T, D>(runs_, fluid_count_, T(monitor_.max_speed),
+                                           [this](index_t c) { return macro(c); });
+    if (scan.cause != Instability::none) {
+      const auto p = grid_.coords(scan.bad_cell);
+      const std::string place = D == 3 ? message("cell (", p[0], ", ", p[1], ", ", p[2], ")")
+                                       : message("cell (", p[0], ", ", p[1], ")");
+      std::string cause = describe(scan.cause, static_cast<double>(scan.value), monitor_);
       const long long bad_step = step_;
       if (monitor_.keep_last_good && !good_.empty()) {
         std::copy(good_.begin(), good_.end(), data_.get());
@@ -688,19 +531,12 @@ class Fluid {
                            cause + " (" + Collision::name +
                                ", tau = " + message(static_cast<double>(collision_.tau())) + ")");
     }
-    T vm = 0;
-    index_t at = -1;
-    for (index_t r = 0; r < nr; ++r)
-      if (vmax[static_cast<std::size_t>(r)] > vm) {
-        vm = vmax[static_cast<std::size_t>(r)];
-        at = where[static_cast<std::size_t>(r)];
-      }
-    max_speed_ = vm;
-    if (!warned_speed_ && vm > T(monitor_.warn_speed)) {
+    max_speed_ = scan.max_speed;
+    if (!warned_speed_ && max_speed_ > T(monitor_.warn_speed)) {
       warned_speed_ = true;
-      const auto p = grid_.coords(at);
-      warn(message("lattice speed ", vm, " at cell (", p[0], ", ", p[1], ", ", p[2], ") exceeds ",
-                   monitor_.warn_speed, " at step ", step_,
+      const auto p = grid_.coords(scan.max_at);
+      warn(message("lattice speed ", max_speed_, " at cell (", p[0], ", ", p[1], ", ", p[2],
+                   ") exceeds ", monitor_.warn_speed, " at step ", step_,
                    ": compressibility errors grow as Ma^2; lower the velocity scale"));
     }
     if (monitor_.keep_last_good) save_good();
@@ -726,10 +562,7 @@ class Fluid {
   std::vector<Run> runs_;
   std::unique_ptr<T[], Deleter> data_;
   std::size_t size_ = 0;
-  std::array<std::vector<CopyRun>, 2> copies_;
-  std::array<index_t, 2> copy_count_{};  ///< copied populations per parity
-  std::array<std::vector<OpenEntry>, 2> opens_;
-  std::array<std::array<index_t, Q>, 2> written_prev_{};
+  BoundaryCopies<L, T, Streaming> copies_;  ///< the boundary links of each parity, compiled
   int parity_ = 0;
   long long step_ = 0;
   MonitorSettings monitor_{};
