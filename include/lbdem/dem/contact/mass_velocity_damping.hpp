@@ -7,31 +7,13 @@
 //               e = exp(−γ_n t_c / 2)
 #include <cmath>
 
-#include "lbdem/core/error.hpp"
+#include "lbdem/dem/contact/gamma_n_parameter.hpp"
 #include "lbdem/dem/contact/slot.hpp"
 
 namespace lbdem::dem {
 
-struct MassVelocityDamping {
+struct MassVelocityDamping : detail::GammaNParameter {  // γ_n in 1/s
   static constexpr const char* name = "mass_velocity";
-
-  template <Real T>
-  struct params {
-    T gamma_n = T(0);  ///< γ_n (1/s)
-  };
-  template <Real T>
-  struct pair {
-    T gamma_n = 0;
-  };
-  template <Real T>
-  static void check(const params<T>& p, int id) {
-    require(p.gamma_n >= 0 && std::isfinite(p.gamma_n), "material ", id, ": gamma_n = ", p.gamma_n,
-            " must be finite and >= 0");
-  }
-  template <Real T>
-  static pair<T> mix(const params<T>& a, const params<T>& b) {
-    return {detail::geometric_mean(a.gamma_n, b.gamma_n)};
-  }
 
   template <Real T, int D>
   static T coefficient(const pair<T>& p, const NormalForce<T>&, const ContactKinematics<T, D>& c) {
