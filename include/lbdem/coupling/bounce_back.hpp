@@ -306,10 +306,12 @@ class BounceBackCoupling {
     }
     remapped_ = false;
     // Before the first sweep no sweep has sent populations into the solid nodes: the links bounce
-    // the initial ones.
+    // the initial ones. They read and write the same step's slots there (a fluid cell between two
+    // solid nodes is read by one link where the opposite link writes), so they read a copy.
     if (first) {
       assign_sweep_owners(fluid);
-      apply_links(f, rd, rd);
+      const std::vector<T> initial(f, f + fluid.data_size());
+      apply_links(initial.data(), f, rd, rd);
     }
   }
 
@@ -325,7 +327,7 @@ class BounceBackCoupling {
       wr[i] = fluid.last_write_offset(i);
     }
     assign_sweep_owners(fluid);
-    apply_links(fluid.data(), rd, wr);
+    apply_links(fluid.data(), fluid.data(), rd, wr);
   }
 
   [[nodiscard]] hook_type hook() const { return {this}; }
@@ -714,14 +716,15 @@ class BounceBackCoupling {
     return s;
   }
 
-  /// The links [k0, k1) of one particle, all of direction i: bounces f[from + x] into
+  /// The links [k0, k1) of one particle, all of direction i: bounces in[from + x] into
   /// f[to + x]. The wall velocity is linear in the offset d, c_i · u_w = A0 + A · d with
   /// A = c_i × ω, so the loop is a few operations per link; it returns Σ f_i* and Σ f_i* d,
   /// from which (with the moments) the force and torque follow.
   static constexpr std::uint32_t prefetch_distance = 16;
   template <int i>
-  static void bounce_direction(T* f, const Link* links, std::uint32_t k0, std::uint32_t k1,
-                               index_t from, index_t to, T A0, const vec3& A, T (&sums)[4]) {
+  static void bounce_direction(const T* in, T* f, const Link* links, std::uint32_t k0,
+                               std::uint32_t k1, index_t from, index_t to, T A0, const vec3& A,
+                               T (&sums)[4]) {
     constexpr T weight = link_weight[static_cast<std::size_t>(i)];
     const T b0 = weight * A0, bx = weight * A[0], by = weight * A[1], bz = weight * A[2];
     T s = 0, sx = 0, sy = 0, sz = 0;
@@ -729,23 +732,24 @@ class BounceBackCoupling {
 #if defined(__GNUC__) || defined(__clang__)
       if (k + prefetch_distance < k1) {
         const index_t y = links[k + prefetch_distance].x();
-        __builtin_prefetch(f + from + y, 0);
+        __builtin_prefetch(in + from + y, 0);
         __builtin_prefetch(f + to + y, 1);
       }
 #endif
       const Link l = links[k];
       const index_t x = l.x();
       const T dx = l.template d<0>(), dy = l.template d<1>(), dz = l.template d<2>();
-      const T out = f[from + x];
+      const T out = in[from + x];
       f[to + x] = out - (b0 + bx * dx + by * dy + bz * dz);
       s += out, sx += out * dx, sy += out * dy, sz += out * dz;
     }
     sums[0] = s, sums[1] = sx, sums[2] = sy, sums[3] = sz;
   }
 
-  /// Each link's outgoing population i (at src[i] + x) bounced into the slot x reads from
-  /// direction −c_i (at rd[ī] + x), and the link force on the particle. Particles in parallel:
-  /// every link writes its own slot.
+  /// Each link's outgoing population i (at src[i] + x of `in`) bounced into the slot x reads
+  /// from direction −c_i (at rd[ī] + x of f), and the link force on the particle. Particles in
+  /// parallel: every link writes its own slot, and after a sweep (src the slots it wrote) no link
+  /// reads a slot another writes, so in may be f; before the first sweep (src = rd) it must not.
   ///
   /// Per link, with a = d + o the branch vector (o = ref − X + c_i/2), u_w = v + ω × a,
   /// cu = c_i · u_w, in = out − w cu (w = 2 w_i/c_s²):
@@ -754,7 +758,7 @@ class BounceBackCoupling {
   /// Summed over a direction's links these are polynomials in d, of degree 3 at most, whose
   /// coefficients are Σ out, Σ out d and the geometric moments: the same sums, exactly, with a
   /// few operations per link instead of some fifty.
-  void apply_links(T* f, const index_t (&rd)[Q], const index_t (&src)[Q]) {
+  void apply_links(const T* in, T* f, const index_t (&rd)[Q], const index_t (&src)[Q]) {
     const auto np = static_cast<index_t>(links_.size());
     const auto body = [&](index_t pi) {
       const auto p = static_cast<std::size_t>(pi);
@@ -792,7 +796,7 @@ class BounceBackCoupling {
           const vec3 A = cross3(c, w);
           const T A0 = c.dot(v) + o.dot(A);
           T sums[4];
-          bounce_direction<i>(f, links, k0, k1, src[i], rd[L::opposite[i]], A0, A, sums);
+          bounce_direction<i>(in, f, links, k0, k1, src[i], rd[L::opposite[i]], A0, A, sums);
           const Moments& m = mom[static_cast<std::size_t>(i)];
           const vec3 d1(m.d1[0], m.d1[1], m.d1[2]);
           const mat3 d2 = second(m);
