@@ -84,8 +84,9 @@ const Packing& packing(index_t n) {
   return *cache.back().second;
 }
 
+/// chunks: the scatter's partial sums (CoarseGrain::set_partial_sums), < 0 the default.
 template <class Coords, class Kernel>
-void run(benchmark::State& state, Kernel kernel, double cell) {
+void run(benchmark::State& state, Kernel kernel, double cell, int chunks = -1) {
   const auto n = static_cast<index_t>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
   const bool with = state.range(2) != 0;
@@ -95,6 +96,7 @@ void run(benchmark::State& state, Kernel kernel, double cell) {
 #endif
   const double L = p.side();
   CoarseGrain<double, 3, Coords, Kernel> cg({0, 0, 0}, {L, L, L}, cell, kernel);
+  if (chunks >= 0) cg.set_partial_sums(chunks);
   const auto pv = p.particles();
   const auto cv = p.contacts(with);
   for (auto _ : state) {
@@ -105,6 +107,7 @@ void run(benchmark::State& state, Kernel kernel, double cell) {
   state.counters["particles"] = np;
   state.counters["contacts"] = nc;
   state.counters["rves"] = static_cast<double>(cg.grid().size());
+  state.counters["chunks"] = static_cast<double>(cg.partial_sums());
   state.counters["ns_per_particle"] = benchmark::Counter(
       np * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["particles_per_s"] =
@@ -127,12 +130,22 @@ void BoxCentre3d(benchmark::State& s) { run<XYZ>(s, Box{0, Box::Volume::centre},
 void BoxExactXZ(benchmark::State& s) { run<XZ>(s, Box{}, 3.0); }
 void Lucy3d(benchmark::State& s) { run<XYZ>(s, Lucy(3.0), 1.0); }
 void Gauss3d(benchmark::State& s) { run<XYZ>(s, Gauss(1.0, 3.0), 1.0); }
+// The cost of the reproducible scatter: a fixed number of chunks (range 3; 0 = one per thread).
+void LucyChunks3d(benchmark::State& s) {
+  run<XYZ>(s, Lucy(3.0), 1.0, static_cast<int>(s.range(3)));
+}
+void chunk_args(benchmark::internal::Benchmark* b) {
+  for (long t : {1L, 2L})
+    for (long c : {0L, 2L, 4L, 8L}) b->Args({100000, t, 1, c});
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.2);
+}
 
 BENCHMARK(BoxExact3d)->Apply(args);
 BENCHMARK(BoxCentre3d)->Apply(args);
 BENCHMARK(BoxExactXZ)->Apply(args);
 BENCHMARK(Lucy3d)->Apply(small_args);
 BENCHMARK(Gauss3d)->Apply(small_args);
+BENCHMARK(LucyChunks3d)->Apply(chunk_args);
 
 }  // namespace
 

@@ -611,7 +611,7 @@ TEST(SimpleShear, DisksIn2D) {
 
 namespace {
 
-TEST(Threads, OneAndTwoThreadsGiveTheSameFields) {
+TEST(Threads, OneAndTwoThreadsGiveBitwiseTheSameFields) {
 #if defined(_OPENMP)
   const auto p = sheared_lattice(0.5, 0.1, 17);
   const cgtest::Column col;
@@ -624,13 +624,30 @@ TEST(Threads, OneAndTwoThreadsGiveTheSameFields) {
                                         0b011);
   }
   omp_set_num_threads(before);
-  for (std::size_t q = 0; q < t[0].data.size(); ++q)
-    EXPECT_NEAR(t[0].data[q], t[1].data[q], 1e-12 * (1 + std::abs(t[0].data[q])));
-  for (std::size_t q = 0; q < s[0].data.size(); ++q)
-    EXPECT_NEAR(s[0].data[q], s[1].data[q], 1e-12 * (1 + std::abs(s[0].data[q])));
+  // The fixed chunks of the scatter set the order of the additions: bitwise equal.
+  for (std::size_t q = 0; q < t[0].data.size(); ++q) EXPECT_EQ(t[0].data[q], t[1].data[q]) << q;
+  for (std::size_t q = 0; q < s[0].data.size(); ++q) EXPECT_EQ(s[0].data[q], s[1].data[q]) << q;
 #else
   GTEST_SKIP() << "built without OpenMP";
 #endif
+}
+
+// The chunks reorder the additions only: one chunk per thread (set_partial_sums(0)) and any fixed
+// count agree to round-off; a negative count is refused.
+TEST(Threads, ChunkCountChangesTheSumsOnlyByRoundOff) {
+  const auto p = sheared_lattice(0.5, 0.1, 17);
+  FieldTable t[3];
+  const int chunks[3] = {0, 1, 7};
+  for (int k = 0; k < 3; ++k) {
+    CoarseGrain<double, 3, XYZ, Box> cg({0.3, 0.3, 0.3}, {10.3, 10.3, 10.3}, 2.0);
+    cg.set_partial_sums(chunks[k]);
+    t[k] = cg.compute(p.view());
+  }
+  for (int k = 1; k < 3; ++k)
+    for (std::size_t q = 0; q < t[0].data.size(); ++q)
+      EXPECT_NEAR(t[0].data[q], t[k].data[q], 1e-12 * (1 + std::abs(t[0].data[q]))) << q;
+  CoarseGrain<double, 3, XYZ, Box> cg({0.3, 0.3, 0.3}, {10.3, 10.3, 10.3}, 2.0);
+  EXPECT_THROW(cg.set_partial_sums(-1), lbdem::InputError);
 }
 
 TEST(ContactStress, TwoLinePointsAreEnoughForShortBranches) {

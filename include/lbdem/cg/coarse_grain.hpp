@@ -8,8 +8,13 @@
 // Periodic axes wrap particles and contact lines around; a Lees–Edwards boundary (grid.hpp) shifts
 // and moves the images across one of them, for sheared periodic cells.
 //
-// Threads: each OpenMP thread scatters into its own copy of the raw grid, reduced at the end
-// (the copies are kept between calls, so a snapshot series allocates once).
+// Threads: the particles and the contacts are split, in index order, into a fixed number of
+// chunks (set_partial_sums, 4 by default), each scattered into its own copy of the raw grid, and
+// the copies are summed in chunk order: the result is bitwise the same on any number of threads
+// (the chunks, not the threads, set the order of the additions). It costs that many copies of
+// the raw grid (kept between calls, so a snapshot series allocates once) and uses at most that
+// many threads in the scatter; set_partial_sums(0) takes one chunk per thread instead, whose
+// sums then change in the last bits with the thread count.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -21,10 +26,6 @@
 #include "lbdem/cg/raw.hpp"
 #include "lbdem/cg/view.hpp"
 #include "lbdem/core/parallel.hpp"
-
-#if defined(_OPENMP)
-#include <omp.h>
-#endif
 
 namespace lbdem::cg {
 
@@ -72,6 +73,15 @@ class CoarseGrain {
     return *this;
   }
 
+  /// Chunks of the scatter (see the header): n > 0 fixed, bitwise reproducible on any number of
+  /// threads; 0: one per thread.
+  CoarseGrain& set_partial_sums(int n) {
+    require(n >= 0, "cg::CoarseGrain: partial sums = ", n, " must be >= 0 (0: one per thread)");
+    partial_sums_ = n;
+    return *this;
+  }
+  [[nodiscard]] int partial_sums() const { return partial_sums_; }
+
   [[nodiscard]] const Grid<D>& grid() const { return raw_.grid; }
   [[nodiscard]] const RawFields<D>& raw() const { return raw_; }
   [[nodiscard]] const Kernel& kernel() const { return kernel_; }
@@ -102,7 +112,7 @@ class CoarseGrain {
     kernel_.validate(raw_.grid, rmax);
     const Grid<D>& g = raw_.grid;
     const index_t ncell = g.size();
-    const int nt = thread_count();
+    const int nt = partial_sums_ > 0 ? partial_sums_ : thread_count();  // chunks
     buffers_.resize(static_cast<std::size_t>(nt));
     for (auto& b : buffers_) b.assign(static_cast<std::size_t>(ncell * L::size), 0.0);
 
@@ -120,17 +130,10 @@ class CoarseGrain {
       ncontacts_[static_cast<std::size_t>(j)] += 1;
     }
 
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(nt)
-#endif
-    {
-#if defined(_OPENMP)
-      double* buf = buffers_[static_cast<std::size_t>(omp_get_thread_num())].data();
-#pragma omp for schedule(static) nowait
-#else
-      double* buf = buffers_[0].data();
-#endif
-      for (index_t k = 0; k < p.n; ++k) {
+    // Chunk b: particles [n b/nt, n (b+1)/nt), then contacts likewise, into buffers_[b].
+    parallel_for(0, nt, [&](index_t b) {
+      double* buf = buffers_[static_cast<std::size_t>(b)].data();
+      for (index_t k = p.n * b / nt; k < p.n * (b + 1) / nt; ++k) {
         Point<D> x;
         std::array<double, D> v0;
         for (int a = 0; a < D; ++a) {
@@ -172,10 +175,7 @@ class CoarseGrain {
           });
         });
       }
-#if defined(_OPENMP)
-#pragma omp for schedule(static)
-#endif
-      for (index_t k = 0; k < c.n; ++k) {
+      for (index_t k = c.n * b / nt; k < c.n * (b + 1) / nt; ++k) {
         const auto i = static_cast<index_t>(c.i[k]);
         const auto j = static_cast<index_t>(c.j[k]);
         const double bs = c.branch_to_contact ? -1.0 : 1.0;
@@ -191,8 +191,8 @@ class CoarseGrain {
         line(g, buf, cp, f, branch(g, p, c.branch_i, bs, i, k, cp), 1.0);
         if (j >= 0) line(g, buf, cp, f, branch(g, p, c.branch_j, bs, j, k, cp), -1.0);
       }
-    }
-    // Reduce the thread copies into the first, in parallel over cells.
+    });
+    // Sum the chunks' copies into the first, in chunk order, in parallel over cells.
     std::vector<double>& out = buffers_[0];
     if (nt > 1)
       parallel_for(0, ncell * L::size, [&](index_t q) {
@@ -319,8 +319,9 @@ class CoarseGrain {
   Kernel kernel_;
   Params params_;
   RawFields<D> raw_;
-  std::vector<std::vector<double>> buffers_;
+  std::vector<std::vector<double>> buffers_;  ///< one raw grid per chunk
   std::vector<double> ncontacts_;
+  int partial_sums_ = 4;
 };
 
 }  // namespace lbdem::cg
