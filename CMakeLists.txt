@@ -13,6 +13,7 @@ project(lbdem VERSION ${_major}.${_minor}.${_patch} LANGUAGES CXX
         DESCRIPTION "Header-only LBM-DEM library for fluid-immersed granular flow")
 
 option(LBDEM_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(LBDEM_BUILD_VALIDATION "Build the long validations (ctest label validation) with the tests" ON)
 option(LBDEM_BUILD_EXAMPLES "Build the example drivers" ${PROJECT_IS_TOP_LEVEL})
 option(LBDEM_BUILD_BENCHMARKS "Build the micro-benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(LBDEM_WERROR "Treat warnings as errors on lbdem's own targets" OFF)
@@ -102,12 +103,15 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lbdemConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/lbdemConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lbdem)
 
+# The examples come before the tests: tests of a driver are registered when its target exists.
 if(LBDEM_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
 endif()
 if(LBDEM_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(LBDEM_BUILD_TESTS)
+  add_subdirectory(tests)
 endif()
 if(LBDEM_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -1,7 +1,6 @@
 # Each subdirectory with a CMakeLists.txt is one example.
-# LBDEM_SKIP_EXAMPLES: examples not to build (a list). tools/test.sh skips drag_array and
-# settling_sphere in its clang++ pass: they instantiate every scheme, weighting, collision and
-# real type, and clang++ -O3 takes 17-19 min for each on two cores (g++: 4 min).
+# LBDEM_SKIP_EXAMPLES: examples not to build (a list). tools/test.sh's sanitizer pass builds only
+# the drivers its tests run (the DEM ones and lbdem-cg); the others get clang++'s syntax check.
 set(LBDEM_SKIP_EXAMPLES "" CACHE STRING "Examples not to build (a ;-list of directory names)")
 file(GLOB _dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _dirs)

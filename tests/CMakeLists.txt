@@ -5,9 +5,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # lbdem_add_test(<name> SOURCES <files...> [LABELS <labels...>])
-# Builds one test executable and registers each of its GoogleTest cases with ctest.
+# Builds one test executable and registers each of its GoogleTest cases with ctest; one labelled
+# validation only with LBDEM_BUILD_VALIDATION (the sanitizer pass of tools/test.sh leaves them out).
 function(lbdem_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LABELS" ${ARGN})
+  if("validation" IN_LIST ARG_LABELS AND NOT LBDEM_BUILD_VALIDATION)
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE lbdem::lbdem lbdem_project_options GTest::gtest_main)
   # Inputs come from the source tree; whatever a test writes goes to its build folder

@@ -2,12 +2,14 @@
 # lbdem's CI (.ci/run runs exactly this), cheapest check first; any failure stops it:
 #  1. clang-format 14 on every tracked *.hpp/*.cpp (tools/check-format.sh);
 #  2. g++ Release, warnings as errors (build/gcc): everything; the fast suite;
-#  3. clang++ with AddressSanitizer and UndefinedBehaviorSanitizer at -O1 with line tables
+#  3. clang++ -fsyntax-only, warnings as errors, on every unit step 4 does not build (the coupled
+#     drivers, benchmarks, validations: tools/clang-syntax.sh over build/clang-syntax, configured
+#     only): instrumented code generation took 1-3 min a file there, and step 4 runs none of them;
+#  4. clang++ with AddressSanitizer and UndefinedBehaviorSanitizer at -O1 with line tables
 #     (-gline-tables-only: the file and line of every frame of a report), warnings as errors
-#     (build/clang): everything but the two drivers that instantiate every coupling variant
-#     (drag_array, settling_sphere: 17-19 min each under clang++ -O3 on two cores), plus the
-#     reader fuzz harnesses; clang-tidy on the harnesses (tools/tidy.sh); the fast suite under
-#     the sanitizers, which includes a 10 s fuzz run per reader (ctest label fuzz), without the
+#     (build/clang): the unit tests, the DEM drivers and lbdem-cg that they run, and the reader
+#     fuzz harnesses; clang-tidy on the harnesses (tools/tidy.sh); the fast suite under the
+#     sanitizers, which includes a 10 s fuzz run per reader (ctest label fuzz), without the
 #     driver simulations (label driver_run) and the six unit tests that take 30-100 s each
 #     under ASan (long physics runs whose code the shorter tests cover; g++ runs them all).
 # The fast suite is `ctest -LE validation`; run the long validations with
@@ -23,10 +25,14 @@ cmake -S . -B build/gcc "${common[@]}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_CO
 cmake --build build/gcc -j "$jobs"
 ctest --test-dir build/gcc -LE validation -j "$jobs" --output-on-failure --timeout 600
 
-cmake -S . -B build/clang "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ \
+cmake -S . -B build/clang -G Ninja -DLBDEM_WERROR=ON -DCMAKE_CXX_COMPILER=clang++ \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
       -DLBDEM_SANITIZE=address,undefined -DLBDEM_BUILD_FUZZERS=ON -DLBDEM_FUZZ_SECONDS=10 \
-      -DCMAKE_EXPORT_COMPILE_COMMANDS=ON "-DLBDEM_SKIP_EXAMPLES=drag_array;settling_sphere"
+      -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DLBDEM_BUILD_BENCHMARKS=OFF -DLBDEM_BUILD_VALIDATION=OFF \
+      -DLBDEM_BUILD_EXAMPLES=ON "-DLBDEM_SKIP_EXAMPLES=cavity;collapse;drag_array;hello_coupled;settling_sphere"
+cmake -S . -B build/clang-syntax "${common[@]}" -DCMAKE_CXX_COMPILER=clang++ \
+      -DCMAKE_EXPORT_COMPILE_COMMANDS=ON
+bash tools/clang-syntax.sh build/clang-syntax build/clang
 cmake --build build/clang -j "$jobs"
 bash tools/tidy.sh build/clang
 # Every sanitizer finding ends the process with an error (-fno-sanitize-recover=all); leaks too.

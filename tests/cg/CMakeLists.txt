@@ -5,7 +5,7 @@ lbdem_add_test(cg_tests SOURCES test_geometry.cpp test_numbers.cpp test_fields.c
 # A pile settled by lbdem::dem, coarse-grained through the solver's views of dem's arrays
 # (solver/cg_views.hpp; integration checks: the cg module itself needs core only).
 lbdem_add_test(cg_dem_tests SOURCES test_dem_pile.cpp test_cg_views.cpp test_cg_recorder.cpp)
-if(LBDEM_BUILD_EXAMPLES)
+if(TARGET lbdem-cg)
   foreach(_t cg_tests cg_dem_tests)
     target_compile_definitions(${_t} PRIVATE LBDEM_CG_TOOL="$<TARGET_FILE:lbdem-cg>")
     add_dependencies(${_t} lbdem-cg)

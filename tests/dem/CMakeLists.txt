@@ -26,7 +26,7 @@ foreach(_entry ${_dem_compile_fail})
 endforeach()
 
 # Drivers: --help works, a bad flag is a clear error, and a tiny run completes.
-if(LBDEM_BUILD_EXAMPLES)
+if(TARGET impact AND TARGET dry_collapse AND TARGET elastic_gas)
   add_test(NAME dem.impact.help COMMAND impact --help)
   add_test(NAME dem.impact.bad_flag COMMAND impact --tset 3)
   set_tests_properties(dem.impact.bad_flag PROPERTIES PASS_REGULAR_EXPRESSION "error: .*--tset")
