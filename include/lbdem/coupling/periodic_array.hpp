@@ -1,10 +1,11 @@
 #pragma once
 // Stokes drag on a fixed sphere in a periodic simple cubic array (Zick & Homsy 1982, J. Fluid
-// Mech. 115:13), the PSM's standard validation. Lattice units throughout.
+// Mech. 115:13), the PSM's standard validation, or on N fixed spheres of one radius at given
+// centres (a random array, after van der Hoef, Beetstra & Kuipers 2005). Lattice units throughout.
 //
-// One sphere of radius a (cells) sits in a periodic cube of L cells; a uniform body force g
-// drives the fluid; at steady state the dimensionless drag is
-//     K = F / (6 π μ a U),   F = g L³,   U = (1/L³) Σ_cells u_x  (superficial velocity),
+// One sphere of radius a (cells) sits in a periodic cube of L cells (or N spheres: `centres`); a
+// uniform body force g drives the fluid; at steady state the dimensionless drag per sphere is
+//     K = F / (6 π μ a U),   F = g L³ / N,   U = (1/L³) Σ_cells u_x  (superficial velocity),
 // μ = ρ̄ ν. F = g L³ is Zick & Homsy's force per sphere, −∇p L³: a body force g acting on the
 // fluid gives the same velocity field as a mean pressure gradient ∇p = −ρ g, and the sphere then
 // feels −∇p over the whole cell (its drag plus the "buoyancy" of the gradient on its volume).
@@ -12,6 +13,7 @@
 // the fluid cells for bounce-back) are returned too, as a check. Scheme: any coupling slot with a
 // `state<L, T>` (Psm<...>, BounceBack<...>); the forcing scheme (Guo by default; the paper's
 // velocity shift) and the fluid's limiter are slots too, so the paper's whole configuration runs.
+#include <array>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -69,15 +71,18 @@ struct ArrayDragCase {
   long check_every = 100;          ///< steps between steady-state checks
   double steady_tolerance = 1e-7;  ///< stop when |ΔU|/U over check_every steps falls below
   std::function<void(long, double)> progress;  ///< called with (steps, U) at every check
+  /// Sphere centres in cell units (cell c's centre at c); empty: one sphere at the cube's centre.
+  /// The spheres must not overlap (periodic images included).
+  std::vector<std::array<double, 3>> centres;
 };
 
 struct ArrayDragResult {
   double K = 0;               ///< F / (6 π μ a U)
   double U = 0;               ///< superficial velocity
-  double force_psm = 0;       ///< x force the coupling reports on the sphere
+  double force_psm = 0;       ///< x force the coupling reports per sphere
   double force_fluid = 0;     ///< what the fluid receives from the drive
-  double phi = 0;             ///< nominal solid fraction 4/3 π a³ / L³
-  double covered_volume = 0;  ///< Σ ε (cells; solid nodes for bounce-back)
+  double phi = 0;             ///< nominal solid fraction N 4/3 π a³ / L³
+  double covered_volume = 0;  ///< Σ ε over all spheres (cells; solid nodes for bounce-back)
   long steps = 0;
   bool converged = false;
 };
@@ -102,20 +107,37 @@ ArrayDragResult periodic_array_drag(const ArrayDragCase& c, Collision collision)
   fluid.forcing().value = {T(c.body_force), T(0), T(0)};
   State psm(fluid.grid(), {true, true, true});
   const T mid = T(c.cells - 1) / 2;  // between cells: symmetric coverage
-  const std::vector<Vec<T, 3>> x{Vec<T, 3>::Constant(mid)};
-  const std::vector<T> r{T(c.radius)};
-  const std::vector<Vec<T, 3>> v{Vec<T, 3>::Zero()};
-  const std::vector<dem::Ang<T, 3>> w{dem::Ang<T, 3>::Zero()};
-  psm.map(x, r, v, w);  // the sphere is fixed: one map for the run
+  std::vector<Vec<T, 3>> x;
+  if (c.centres.empty()) x.push_back(Vec<T, 3>::Constant(mid));
+  for (const auto& p : c.centres) x.emplace_back(T(p[0]), T(p[1]), T(p[2]));
+  const std::size_t ns = x.size();
+  const double period = double(c.cells);
+  for (std::size_t i = 0; i < ns; ++i)
+    for (std::size_t j = i + 1; j < ns; ++j) {
+      double d2 = 0;
+      for (int a = 0; a < 3; ++a) {
+        double d = double(x[i][a] - x[j][a]);
+        d -= period * std::nearbyint(d / period);  // nearest periodic image
+        d2 += d * d;
+      }
+      require(d2 >= 4 * c.radius * c.radius, "periodic_array_drag: spheres ", i, " and ", j,
+              " overlap (centre distance ", std::sqrt(d2), " < 2a = ", 2 * c.radius, ")");
+    }
+  const std::vector<T> r(ns, T(c.radius));
+  const std::vector<Vec<T, 3>> v(ns, Vec<T, 3>::Zero());
+  const std::vector<dem::Ang<T, 3>> w(ns, dem::Ang<T, 3>::Zero());
+  psm.map(x, r, v, w);  // the spheres are fixed: one map for the run
   fluid.hook() = psm.hook();
 
   ArrayDragResult out;
   const double n_cells = double(c.cells) * double(c.cells) * double(c.cells);
-  out.phi = 4.0 / 3.0 * std::numbers::pi * c.radius * c.radius * c.radius / n_cells;
-  if constexpr (requires { psm.coverage(); })
-    out.covered_volume = double(psm.coverage().covered_volume(0));
-  else
+  out.phi = double(ns) * 4.0 / 3.0 * std::numbers::pi * c.radius * c.radius * c.radius / n_cells;
+  if constexpr (requires { psm.coverage(); }) {
+    for (std::size_t p = 0; p < ns; ++p)
+      out.covered_volume += double(psm.coverage().covered_volume(index_t(p)));
+  } else {
     out.covered_volume = double(psm.solid_count());
+  }
   auto superficial = [&] {
     long double s = 0, m = 0;
     for (const auto& run : fluid.runs())
@@ -153,8 +175,9 @@ ArrayDragResult periodic_array_drag(const ArrayDragCase& c, Collision collision)
   const double rho = superficial().second;
   out.U = U_prev;
   const double mu = rho * (c.tau - 0.5) / 3.0;
-  out.K = c.body_force * n_cells / (6 * std::numbers::pi * mu * c.radius * out.U);
-  out.force_psm = double(psm.force(0)[0]);
+  out.K = c.body_force * n_cells / double(ns) / (6 * std::numbers::pi * mu * c.radius * out.U);
+  for (std::size_t p = 0; p < ns; ++p)
+    out.force_psm += double(psm.force(index_t(p))[0]) / double(ns);
   double fluid_part = 0;
   for (const auto& run : fluid.runs())
     for (index_t cell = run.begin; cell < run.end; ++cell) {
