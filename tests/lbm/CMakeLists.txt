@@ -1,5 +1,6 @@
 lbdem_add_test(lbm_tests SOURCES test_collision.cpp test_poiseuille.cpp test_fluid.cpp test_limiter.cpp
                test_cavity.cpp test_taylor_green.cpp test_monitor.cpp)
+lbdem_add_test(lbm_checkpoint_tests SOURCES test_fluid_checkpoint.cpp)
 # Full-size runs: ctest -L validation (minutes).
 lbdem_add_test(lbm_validation SOURCES test_validation.cpp LABELS validation)
 

@@ -18,11 +18,13 @@
 #include <memory>
 #include <new>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "lbdem/core/error.hpp"
 #include "lbdem/core/parallel.hpp"
 #include "lbdem/core/types.hpp"
+#include "lbdem/io/state_io.hpp"
 #include "lbdem/lattice/concept.hpp"
 #include "lbdem/lbm/boundary.hpp"
 #include "lbdem/lbm/collision/concept.hpp"
@@ -163,6 +165,75 @@ class Fluid {
     for (long long s = 0; s < steps; ++s) step();
   }
   [[nodiscard]] long long steps() const { return step_; }
+
+  // --- checkpoints --------------------------------------------------------------------------
+  /// Writes what a run changes under `prefix`: the populations (both AA parities' slots), the
+  /// parity, the step, the monitor's record (its warning flag, last speed, last good state) and
+  /// the limiter's tallies, with the lattice, the real type, the policies and the grid, which
+  /// load() checks. The geometry, links and masks are rebuilt by construction.
+  void save(io::CheckpointWriter& w, std::string_view prefix) const {
+    const auto n = [&](std::string_view s) { return io::record_name(prefix, s); };
+    w.write(n("lattice"), std::string_view(L::name));
+    w.write(n("real"), std::string_view(io::real_type_name<T>()));
+    w.write(n("policies"), policies());
+    w.write(n("cells"), cells_text());
+    w.write(n("fluid_cells"), static_cast<std::int64_t>(fluid_count_));
+    w.write(n("f"), std::span<const T>(data_.get(), size_));
+    w.write(n("parity"), static_cast<std::int32_t>(parity_));
+    w.write(n("step"), static_cast<std::int64_t>(step_));
+    io::write_flag(w, n("warned_speed"), warned_speed_);
+    w.write(n("max_speed"), max_speed_);
+    if constexpr (Limiter::active) {
+      w.write(n("limiter_last"), tally_values(last_tally_));
+      w.write(n("limiter_total"), tally_values(total_tally_));
+    }
+    io::write_flag(w, n("has_good"), !good_.empty());
+    if (!good_.empty()) {
+      w.write(n("good"), std::span<const T>(good_));
+      w.write(n("good_step"), static_cast<std::int64_t>(good_step_));
+      w.write(n("good_parity"), static_cast<std::int32_t>(good_parity_));
+    }
+  }
+  /// Restores a fluid built from the same inputs to the state save() wrote; refuses another
+  /// lattice, real type, policy set or grid with a message naming both values.
+  void load(const io::CheckpointReader& r, std::string_view prefix) {
+    const auto n = [&](std::string_view s) { return io::record_name(prefix, s); };
+    io::expect_same(r, n("lattice"), std::string_view(L::name), "lattice", "fluid");
+    io::expect_same(r, n("real"), std::string_view(io::real_type_name<T>()), "real type", "fluid");
+    io::expect_same(r, n("policies"), policies(), "fluid policies", "fluid");
+    io::expect_same(r, n("cells"), cells_text(), "grid", "fluid");
+    io::expect_same(r, n("fluid_cells"), static_cast<std::int64_t>(fluid_count_), "fluid cells",
+                    "fluid");
+    r.read(n("f"), std::span<T>(data_.get(), size_));
+    std::int32_t parity = 0;
+    std::int64_t step = 0;
+    r.read(n("parity"), parity);
+    r.read(n("step"), step);
+    require(parity == 0 || parity == 1, "checkpoint fluid parity ", parity, " is not 0 or 1");
+    parity_ = parity, step_ = step;
+    warned_speed_ = io::read_flag(r, n("warned_speed"));
+    r.read(n("max_speed"), max_speed_);
+    if constexpr (Limiter::active) {
+      last_tally_ = tally_from(r.read_vector<T>(n("limiter_last")));
+      total_tally_ = tally_from(r.read_vector<T>(n("limiter_total")));
+    }
+    if (io::read_flag(r, n("has_good")) && monitor_.keep_last_good) {
+      good_.resize(size_);
+      r.read(n("good"), std::span<T>(good_));
+      std::int64_t gs = 0;
+      std::int32_t gp = 0;
+      r.read(n("good_step"), gs);
+      r.read(n("good_parity"), gp);
+      good_step_ = gs, good_parity_ = gp;
+    } else if (monitor_.keep_last_good) {
+      save_good();  // the restart's state is the last one known good
+    }
+  }
+  /// The fluid's policies as checkpoints record them: collision, streaming, limiter.
+  [[nodiscard]] static std::string policies() {
+    return message("collision ", Collision::name, ", streaming ", Streaming::name, ", limiter ",
+                   Limiter::name);
+  }
 
   // --- fields -------------------------------------------------------------------------------
   /// The Q populations of cell `cell` at the current time (before the next step's collision).
@@ -606,6 +677,24 @@ class Fluid {
     if constexpr (Limiter::active)
       t = Limiter::template limit<L, T>([&](auto i) { return base[ro[i] + c]; }, f, j);
     detail::unroll<Q>([&](auto i) { base[wo[i] + c] = f[i]; });
+    return t;
+  }
+
+  [[nodiscard]] std::string cells_text() const {
+    return D == 3 ? message(grid_.size(0), " x ", grid_.size(1), " x ", grid_.size(2))
+                  : message(grid_.size(0), " x ", grid_.size(1));
+  }
+  static std::vector<T> tally_values(const Tally& t) requires Limiter::active {
+    std::vector<T> v{t.cells};
+    for (int a = 0; a < D; ++a) v.push_back(t.momentum[a]);
+    return v;
+  }
+  static Tally tally_from(const std::vector<T>& v) requires Limiter::active {
+    require(v.size() == std::size_t(D) + 1, "checkpoint limiter tally has ", v.size(),
+            " values, expected ", D + 1);
+    Tally t;
+    t.cells = v[0];
+    for (int a = 0; a < D; ++a) t.momentum[a] = v[std::size_t(a) + 1];
     return t;
   }
 
