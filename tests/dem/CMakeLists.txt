@@ -1,6 +1,7 @@
 # DEM tests. Fast suite: dem_tests (CI). Long validations: dem_validation (ctest -L validation).
 lbdem_add_test(dem_tests SOURCES test_material.cpp test_system.cpp test_impact.cpp test_dynamics.cpp
                test_statics.cpp test_lammps_laws.cpp test_slots.cpp)
+lbdem_add_test(dem_checkpoint_tests SOURCES test_system_checkpoint.cpp)
 lbdem_add_test(dem_validation SOURCES test_validation.cpp LABELS validation)
 
 # Compile-fail checks: the sentence a user sees for a slot that does not meet its contract.

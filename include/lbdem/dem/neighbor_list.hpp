@@ -10,12 +10,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string_view>
 #include <vector>
 
 #include "lbdem/core/error.hpp"
 #include "lbdem/core/types.hpp"
 #include "lbdem/dem/domain.hpp"
 #include "lbdem/dem/particles.hpp"
+#include "lbdem/io/state_io.hpp"
 
 namespace lbdem::dem {
 
@@ -29,6 +31,23 @@ class NeighborList {
 
   [[nodiscard]] index_t pair_count() const { return static_cast<index_t>(partner.size()); }
   [[nodiscard]] index_t builds() const { return builds_; }
+
+  /// The list verbatim (rows, partners, transposed index, build count): a restart continues with
+  /// the same pairs in the same order, so the per-pair state saved beside it stays aligned.
+  void save(io::CheckpointWriter& w, std::string_view prefix) const {
+    const auto n = [&](std::string_view s) { return io::record_name(prefix, s); };
+    io::write_raw(w, n("start"), start), io::write_raw(w, n("partner"), partner);
+    io::write_raw(w, n("tstart"), tstart), io::write_raw(w, n("tpair"), tpair);
+    w.write(n("builds"), static_cast<std::int64_t>(builds_));
+  }
+  void load(const io::CheckpointReader& r, std::string_view prefix) {
+    const auto n = [&](std::string_view s) { return io::record_name(prefix, s); };
+    io::read_raw(r, n("start"), start), io::read_raw(r, n("partner"), partner);
+    io::read_raw(r, n("tstart"), tstart), io::read_raw(r, n("tpair"), tpair);
+    std::int64_t b = 0;
+    r.read(n("builds"), b);
+    builds_ = static_cast<index_t>(b);
+  }
 
   /// Rebuilds the list. Once the new pair count is known, `resize(count)` is called; then
   /// `carry(old_k, new_k)` for each pair present in both lists (to move its contact history).

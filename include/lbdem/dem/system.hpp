@@ -11,12 +11,14 @@
 // The jobs of a step live in their own headers, each working on the shared state
 // (system_state.hpp): drift.hpp (kick–drift, skin test), force_passes.hpp (pair contacts, the
 // serial and parallel passes), wall_contacts.hpp, shadow_correction.hpp, step_limits.hpp,
-// guards.hpp and contact_output.hpp (energies, contact export).
+// guards.hpp, contact_output.hpp (energies, contact export) and system_checkpoint.hpp (save and
+// load of the run-time state for a bitwise restart).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -37,6 +39,7 @@
 #include "lbdem/dem/particles.hpp"
 #include "lbdem/dem/shadow_correction.hpp"
 #include "lbdem/dem/step_limits.hpp"
+#include "lbdem/dem/system_checkpoint.hpp"
 #include "lbdem/dem/system_state.hpp"
 #include "lbdem/dem/time_step.hpp"
 #include "lbdem/dem/wall.hpp"
@@ -203,6 +206,17 @@ class System : protected detail::SystemState<M> {
   }
   void run(T dt, long steps) {
     for (long s = 0; s < steps; ++s) step(dt);
+  }
+
+  // ------------------------------------------------------------------ checkpoints
+  /// Writes the run-time state under `prefix` (system_checkpoint.hpp lists it).
+  void save(io::CheckpointWriter& w, std::string_view prefix) const {
+    detail::SystemCheckpoint<M>::save(*this, w, prefix);
+  }
+  /// Restores a system built from the same inputs (materials, walls, particles) to the saved
+  /// state; the next step continues it bit for bit.
+  void load(const io::CheckpointReader& r, std::string_view prefix) {
+    detail::SystemCheckpoint<M>::load(*this, r, prefix);
   }
 
   // ------------------------------------------------------------------ guards
