@@ -1,4 +1,5 @@
 lbdem_add_test(solver_tests SOURCES test_solver.cpp test_paper_model.cpp test_bounce_back_regime.cpp)
+lbdem_add_test(solver_checkpoint_tests SOURCES test_checkpoint_restart.cpp)
 lbdem_add_test(solver_validation SOURCES validation_solver.cpp LABELS validation)
 lbdem_add_test(solver_output_tests SOURCES test_output.cpp)
 

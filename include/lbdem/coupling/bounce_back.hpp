@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -38,6 +39,7 @@
 #include "lbdem/core/types.hpp"
 #include "lbdem/coupling/scheme.hpp"
 #include "lbdem/dem/vector_ops.hpp"
+#include "lbdem/io/state_io.hpp"
 #include "lbdem/lattice/concept.hpp"
 #include "lbdem/lbm/equilibrium.hpp"
 #include "lbdem/lbm/grid.hpp"
@@ -326,6 +328,86 @@ class BounceBackCoupling {
     }
     assign_sweep_owners(fluid);
     apply_links(fluid.data(), rd, wr);
+  }
+
+  /// The marking and the links carried from step to step (incremental: what a particle keeps
+  /// until it has moved far enough), so that a restart continues bit for bit; a fresh coupling
+  /// would re-mark every particle and hand the fluid of every solid node to it as newly covered.
+  /// Scratch (per-step lists, the sorting buffers) is left out.
+  void save(io::CheckpointWriter& w, std::string_view prefix) const {
+    const auto n = [&](std::string_view x) { return io::record_name(prefix, x); };
+    w.write(n("cells"), static_cast<std::int64_t>(owner_.size()));
+    w.write(n("particles"), static_cast<std::int64_t>(interior_.size()));
+    io::write_raw(w, n("kinds"), kinds_), io::write_raw(w, n("touched"), touched_);
+    io::write_raw(w, n("owner"), owner_), io::write_raw(w, n("was_owner"), was_owner_);
+    io::write_raw(w, n("changed"), changed_);
+    io::write_nested(w, n("interior"), interior_), io::write_nested(w, n("shell"), shell_);
+    io::write_nested(w, n("near"), near_), io::write_nested(w, n("links"), links_);
+    io::write_nested(w, n("patch_cells"), patch_cells_);
+    std::array<std::vector<std::vector<T>>, 3> q;
+    std::vector<std::vector<std::uint8_t>> inside;
+    for (const ShellNodes& sn : shell_soa_) {
+      for (std::size_t a = 0; a < 3; ++a) q[a].push_back(sn.q[a]);
+      inside.push_back(sn.inside);
+    }
+    for (std::size_t a = 0; a < 3; ++a) io::write_nested(w, n(message("shell_q", a)), q[a]);
+    io::write_nested(w, n("shell_inside"), inside);
+    io::write_raw(w, n("base_centre"), base_centre_),
+        io::write_raw(w, n("mark_centre"), mark_centre_);
+    io::write_raw(w, n("link_ref"), link_ref_), io::write_raw(w, n("segments"), segments_);
+    io::write_raw(w, n("moments"), moments_);
+    io::write_raw(w, n("mark_radius"), mark_radius_), io::write_raw(w, n("margin"), margin_);
+    io::write_raw(w, n("entangled"), entangled_), io::write_raw(w, n("relink"), relink_);
+    io::write_raw(w, n("rebuild"), rebuild_);
+    io::write_raw(w, n("centre"), centre_), io::write_raw(w, n("velocity"), vel_);
+    io::write_raw(w, n("radius"), radius_), io::write_raw(w, n("omega"), omega_);
+    io::write_raw(w, n("force"), forces_), io::write_raw(w, n("torque"), torques_);
+    w.write(n("refilled"), static_cast<std::uint64_t>(refilled_));
+    io::write_flag(w, n("remapped"), remapped_);
+  }
+  void load(const io::CheckpointReader& r, std::string_view prefix) {
+    const auto n = [&](std::string_view x) { return io::record_name(prefix, x); };
+    io::expect_same(r, n("cells"), static_cast<std::int64_t>(owner_.size()), "bounce-back cells",
+                    "coupling");
+    io::read_raw(r, n("kinds"), kinds_), io::read_raw(r, n("touched"), touched_);
+    io::read_raw(r, n("owner"), owner_), io::read_raw(r, n("was_owner"), was_owner_);
+    require(kinds_.size() == owner_.size() && touched_.size() == owner_.size() &&
+                was_owner_.size() == owner_.size(),
+            "checkpoint bounce-back cell arrays differ in length");
+    io::read_raw(r, n("changed"), changed_);
+    io::read_nested(r, n("interior"), interior_), io::read_nested(r, n("shell"), shell_);
+    io::read_nested(r, n("near"), near_), io::read_nested(r, n("links"), links_);
+    io::read_nested(r, n("patch_cells"), patch_cells_);
+    std::array<std::vector<std::vector<T>>, 3> q;
+    std::vector<std::vector<std::uint8_t>> inside;
+    for (std::size_t a = 0; a < 3; ++a) io::read_nested(r, n(message("shell_q", a)), q[a]);
+    io::read_nested(r, n("shell_inside"), inside);
+    shell_soa_.resize(inside.size());
+    for (std::size_t p = 0; p < inside.size(); ++p) {
+      for (std::size_t a = 0; a < 3; ++a) shell_soa_[p].q[a] = std::move(q[a].at(p));
+      shell_soa_[p].inside = std::move(inside[p]);
+    }
+    io::read_raw(r, n("base_centre"), base_centre_),
+        io::read_raw(r, n("mark_centre"), mark_centre_);
+    io::read_raw(r, n("link_ref"), link_ref_), io::read_raw(r, n("segments"), segments_);
+    io::read_raw(r, n("moments"), moments_);
+    io::read_raw(r, n("mark_radius"), mark_radius_), io::read_raw(r, n("margin"), margin_);
+    io::read_raw(r, n("entangled"), entangled_), io::read_raw(r, n("relink"), relink_);
+    io::read_raw(r, n("rebuild"), rebuild_);
+    io::read_raw(r, n("centre"), centre_), io::read_raw(r, n("velocity"), vel_);
+    io::read_raw(r, n("radius"), radius_), io::read_raw(r, n("omega"), omega_);
+    io::read_raw(r, n("force"), forces_), io::read_raw(r, n("torque"), torques_);
+    std::uint64_t refilled = 0;
+    r.read(n("refilled"), refilled);
+    refilled_ = static_cast<std::size_t>(refilled);
+    remapped_ = io::read_flag(r, n("remapped"));
+    const std::size_t np = interior_.size();
+    require(shell_.size() == np && near_.size() == np && links_.size() == np &&
+                shell_soa_.size() == np && base_centre_.size() == np && segments_.size() == np &&
+                moments_.size() == np && mark_radius_.size() == np && rebuild_.size() == np,
+            "checkpoint bounce-back per-particle arrays differ in length");
+    scratch_.assign(np, {});
+    stale_.clear(), full_.clear(), relinked_.clear();
   }
 
   [[nodiscard]] hook_type hook() const { return {this}; }

@@ -18,6 +18,11 @@
 //   void reduce();          after the fluid step (e.g. the PSM's per-cell force sums)
 //   static void check(const CouplingContext&);   at the solver's initialize(): refuse (throw
 //                           InputError) a regime the scheme cannot run, with the reason, or warn.
+//   void save(io::CheckpointWriter&, std::string_view prefix) const;
+//   void load(const io::CheckpointReader&, std::string_view prefix);
+//                           the state carried from one step to the next (e.g. bounce-back's
+//                           incremental marking), for the solver's bitwise restart; a scheme
+//                           whose map() rebuilds all of its state (the PSM) needs neither.
 // The solver calls exactly these, in this order, and names no scheme.
 #include <array>
 #include <concepts>

@@ -33,9 +33,11 @@
 #include <algorithm>
 #include <cmath>
 #include <concepts>
+#include <filesystem>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -44,6 +46,8 @@
 #include "lbdem/core/types.hpp"
 #include "lbdem/coupling/scheme.hpp"
 #include "lbdem/dem/system.hpp"
+#include "lbdem/io/checkpoint.hpp"
+#include "lbdem/io/state_io.hpp"
 #include "lbdem/lbm/domain.hpp"
 #include "lbdem/lbm/fluid.hpp"
 #include "lbdem/lbm/hook.hpp"
@@ -318,6 +322,76 @@ class Solver {
     for (long s = 0; s < steps; ++s) step();
   }
 
+  // --- checkpoints --------------------------------------------------------------------------
+  /// Kind and schema version of the files save_checkpoint() writes.
+  static constexpr const char* checkpoint_kind = "lbdem-solver";
+  static constexpr std::uint64_t checkpoint_version = 1;
+
+  /// The configuration a checkpoint records and load() insists on: the lattice, D, Q, the real
+  /// type and its size, the policies, the grid, the particle count and the time step.
+  [[nodiscard]] static std::string policies() {
+    std::string p = message("coupling ", M::coupling::name);
+    if constexpr (has_fluid) p += ", " + fluid_type::policies();
+    if constexpr (has_particles) p += message(", integrator ", dem_type::Integrator::name);
+    return p;
+  }
+
+  /// Writes the whole run-time state under `prefix`: the step counters, the fluid, the DEM
+  /// system, the coupling's carried state (bounce-back's marking; the PSM rebuilds all of its own
+  /// each step) and the exchange's per-particle history (previous velocities for the virtual
+  /// mass, the lagged solid velocity, the last hydrodynamic load).
+  void save(io::CheckpointWriter& w, std::string_view prefix) const {
+    const auto n = [&](std::string_view x) { return io::record_name(prefix, x); };
+    write_configuration(w, n("config"));
+    w.write(n("steps"), static_cast<std::int64_t>(steps_));
+    w.write(n("substeps"), static_cast<std::int64_t>(substeps_));
+    io::write_flag(w, n("ready"), ready_);
+    if constexpr (has_fluid) fluid_->save(w, n("fluid"));
+    if constexpr (has_particles) dem_->save(w, n("dem"));
+    if constexpr (coupled) {
+      if constexpr (requires { coupling_->save(w, prefix); }) coupling_->save(w, n("coupling"));
+      io::write_raw(w, n("prev_v"), st_.prev_v), io::write_raw(w, n("prev_w"), st_.prev_w);
+      io::write_raw(w, n("last_v"), st_.last_v), io::write_raw(w, n("last_w"), st_.last_w);
+      io::write_raw(w, n("last_f"), st_.last_f), io::write_raw(w, n("last_t"), st_.last_t);
+    }
+  }
+  /// Restores a solver built from the same inputs (the same scene, particles, settings and
+  /// gravity) to the saved state: the next step() continues the saved run bit for bit. Refuses
+  /// a checkpoint of another configuration with a message naming what differs.
+  void load(const io::CheckpointReader& r, std::string_view prefix) {
+    const auto n = [&](std::string_view x) { return io::record_name(prefix, x); };
+    check_configuration(r, n("config"));
+    initialize();  // settings, gravity, forcing and added inertia as a fresh run has them
+    std::int64_t steps = 0, substeps = 0;
+    r.read(n("steps"), steps);
+    r.read(n("substeps"), substeps);
+    require(substeps == substeps_, "DEM sub-steps per fluid step: the checkpoint has ", substeps,
+            ", this solver ", substeps_,
+            " (a different contact law, material or settings.dem_substeps)");
+    if constexpr (has_fluid) fluid_->load(r, n("fluid"));
+    if constexpr (has_particles) dem_->load(r, n("dem"));
+    if constexpr (coupled) {
+      if constexpr (requires { coupling_->load(r, prefix); }) coupling_->load(r, n("coupling"));
+      io::read_raw(r, n("prev_v"), st_.prev_v), io::read_raw(r, n("prev_w"), st_.prev_w);
+      io::read_raw(r, n("last_v"), st_.last_v), io::read_raw(r, n("last_w"), st_.last_w);
+      io::read_raw(r, n("last_f"), st_.last_f), io::read_raw(r, n("last_t"), st_.last_t);
+    }
+    steps_ = long(steps);
+    ready_ = true;
+  }
+  /// save() into its own file (kind "lbdem-solver"), written atomically (io/checkpoint.hpp).
+  void save_checkpoint(const std::filesystem::path& path) const {
+    io::CheckpointWriter w(path, checkpoint_kind, checkpoint_version);
+    save(w, "solver");
+    w.commit();
+  }
+  void load_checkpoint(const std::filesystem::path& path) {
+    const io::CheckpointReader r(path, checkpoint_kind);
+    require(r.version() == checkpoint_version, "checkpoint '", path.string(), "' has version ",
+            r.version(), ", this build reads ", checkpoint_version);
+    load(r, "solver");
+  }
+
   [[nodiscard]] double dt() const { return dt_; }
   [[nodiscard]] long steps() const { return steps_; }
   [[nodiscard]] double time() const { return double(steps_) * dt_; }
@@ -405,6 +479,61 @@ class Solver {
     const double ms = force_scale() * units_.dt;  // lattice momentum → N s
     for (int a = 0; a < D; ++a) r.momentum[a] = T(double(t.momentum[a]) * ms);
     return r;
+  }
+
+  [[nodiscard]] std::string cells_text() const {
+    if constexpr (has_fluid) {
+      const auto& g = fluid_->grid();
+      return D == 3 ? message(g.size(0), " x ", g.size(1), " x ", g.size(2))
+                    : message(g.size(0), " x ", g.size(1));
+    } else {
+      return "none";
+    }
+  }
+  [[nodiscard]] std::int64_t particle_count() const {
+    if constexpr (has_particles)
+      return static_cast<std::int64_t>(dem_->particles.size());
+    else
+      return 0;
+  }
+  [[nodiscard]] static const char* lattice_name() {
+    if constexpr (has_fluid)
+      return M::lattice::name;
+    else
+      return "none";
+  }
+  [[nodiscard]] static std::int32_t lattice_q() {
+    if constexpr (has_fluid)
+      return M::lattice::Q;
+    else
+      return 0;
+  }
+  void write_configuration(io::CheckpointWriter& w, std::string_view prefix) const {
+    const auto n = [&](std::string_view x) { return io::record_name(prefix, x); };
+    w.write(n("lattice"), std::string_view(lattice_name()));
+    w.write(n("D"), std::int32_t{D});
+    w.write(n("Q"), lattice_q());
+    w.write(n("real"), std::string_view(io::real_type_name<T>()));
+    w.write(n("real_size"), static_cast<std::int32_t>(sizeof(T)));
+    w.write(n("policies"), policies());
+    w.write(n("cells"), cells_text());
+    w.write(n("particles"), particle_count());
+    w.write(n("dt"), dt_);
+  }
+  void check_configuration(const io::CheckpointReader& r, std::string_view prefix) const {
+    const auto n = [&](std::string_view x) { return io::record_name(prefix, x); };
+    io::expect_same(r, n("lattice"), std::string_view(lattice_name()), "lattice", "solver");
+    io::expect_same(r, n("D"), std::int32_t{D}, "dimension", "solver");
+    io::expect_same(r, n("Q"), lattice_q(), "Q", "solver");
+    io::expect_same(r, n("real"), std::string_view(io::real_type_name<T>()), "real type", "solver");
+    io::expect_same(r, n("real_size"), static_cast<std::int32_t>(sizeof(T)), "sizeof(Real)",
+                    "solver");
+    io::expect_same(r, n("policies"), policies(), "policies", "solver");
+    io::expect_same(r, n("cells"), cells_text(), "grid", "solver");
+    io::expect_same(r, n("particles"), particle_count(), "particles", "solver");
+    double dt = 0;
+    r.read(n("dt"), dt);
+    require(dt == dt_, "time step dt: the checkpoint has ", dt, " s, this solver ", dt_, " s");
   }
 
   void check_particles() {
