@@ -102,4 +102,23 @@ TEST(CsvWriter, UnwritablePathIsAnInputError) {
   EXPECT_THROW(CsvWriter(dir / "e.csv", {}), lbdem::InputError);
 }
 
+// A restarted run continues a file: the header and the rows its checkpoint counted stay, rows
+// written after the checkpoint (by the killed run) go, new rows follow.
+TEST(CsvWriter, ContinuesAFileAfterItsFirstRows) {
+  const auto path = scratch_dir() / "front.csv";
+  {
+    CsvWriter w(path, {"t", "x"});
+    w.row({0.0, 1.5}), w.row({0.1, 2.5}), w.row({0.2, 3.5});
+  }
+  {
+    CsvWriter w(path, {"t", "x"}, 2);
+    EXPECT_EQ(w.rows(), 2U);
+    w.row({0.2, 4.5});
+  }
+  EXPECT_EQ(slurp(path), "t,x\n0,1.5\n0.1,2.5\n0.2,4.5\n");
+  EXPECT_THROW(CsvWriter(path, {"t", "y"}, 1), lbdem::InputError);  // another header
+  EXPECT_THROW(CsvWriter(path, {"t", "x"}, 4), lbdem::InputError);  // fewer rows than kept
+  EXPECT_THROW(CsvWriter(path.parent_path() / "none.csv", {"t"}, 0), lbdem::InputError);
+}
+
 }  // namespace

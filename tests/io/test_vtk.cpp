@@ -4,10 +4,13 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "lbdem/io/series.hpp"
 #include "lbdem/io/vtk_reader.hpp"
 #include "test_helpers.hpp"
 
@@ -305,6 +308,21 @@ TEST(PolyData, EmptyAndMissingPoints) {
     EXPECT_STREQ(e.what(), "lbdem: VTK poly data with 3 points: call points() first");
   }
   EXPECT_THROW(PolyData(-1), InputError);
+}
+
+// A restarted run's series lists the frames the interrupted run wrote, then numbers on.
+TEST(Series, ResumesAfterTheFramesOnDisk) {
+  const auto dir = lbdem_io_test::scratch_dir();
+  lbdem::io::Series s(dir, "fluid", ".vti");
+  const std::vector<double> earlier = {0.0, 0.5};
+  s.resume(earlier);
+  EXPECT_EQ(s.size(), 2U);
+  EXPECT_EQ(s.next_path(), dir / "fluid_0002.vti");
+  s.write(1.0, [](const std::filesystem::path& p) { std::ofstream(p) << "x"; });
+  const std::string pvd = lbdem_io_test::slurp(dir / "fluid.pvd");
+  for (const char* f : {"fluid_0000.vti", "fluid_0001.vti", "fluid_0002.vti"})
+    EXPECT_NE(pvd.find(f), std::string::npos) << f;
+  EXPECT_THROW(s.resume(earlier), InputError);  // only before the first write
 }
 
 TEST(PvdWriter, RewritesTheCollectionOnEveryAdd) {

@@ -109,6 +109,33 @@ class CsvWriter {
     write_line(line);
     rows_ = 0;  // count data rows only
   }
+  /// Continues `path` as an earlier run with the same header wrote it: keeps the header and the
+  /// first `keep_rows` data rows, drops the rest (rows a killed run wrote after its checkpoint)
+  /// and appends from there. A restarted run's file then reads as one uninterrupted run's.
+  CsvWriter(const std::filesystem::path& path, std::vector<std::string> header,
+            std::size_t keep_rows)
+      : path_(path), width_(header.size()) {
+    std::vector<std::string> lines;
+    {
+      std::ifstream is(path, std::ios::binary);
+      require(static_cast<bool>(is), "cannot open '", path.string(), "' to continue it");
+      for (std::string l; lines.size() < keep_rows + 1 && std::getline(is, l);)
+        lines.push_back(std::move(l));
+    }
+    std::string head;
+    for (std::size_t k = 0; k < header.size(); ++k) {
+      if (k) head += ',';
+      CsvCell::append_text(head, header[k]);
+    }
+    require(!lines.empty() && lines[0] == head, "CSV '", path.string(), "' does not start with '",
+            head, "'");
+    require(lines.size() == keep_rows + 1, "CSV '", path.string(), "' has ", lines.size() - 1,
+            " data rows, fewer than the ", keep_rows, " to keep");
+    os_.open(path, std::ios::binary | std::ios::trunc);
+    require(static_cast<bool>(os_), "cannot open '", path.string(), "' for writing");
+    for (std::string& l : lines) write_line(l);
+    rows_ = keep_rows;
+  }
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
   CsvWriter(CsvWriter&&) = default;

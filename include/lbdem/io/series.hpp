@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -46,6 +47,16 @@ class Series {
     pvd_.add(t, path);
     ++count_;
     return path;
+  }
+
+  /// Continues a series an earlier run wrote (a restart): frames 0 .. times.size() − 1 are on
+  /// disk at those times; they are listed in the .pvd and the next write() numbers on.
+  void resume(std::span<const double> times) {
+    require(count_ == 0, "series '", name_, "': resume() after write()");
+    for (const double t : times) {
+      pvd_.add(t, next_path());
+      ++count_;
+    }
   }
 
   /// Frames written so far.
