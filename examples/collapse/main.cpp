@@ -14,6 +14,8 @@
 //   snapshots/     with --snapshot-every: series.csv + particles_/contacts_NNNN.csv for
 //                  lbdem-cg --series
 //   cg/            with --cg-every: the paper's RVE fields and probes in time (docs/guide-cg.md)
+//   checkpoint.ckp with --checkpoint-every: the whole state, for --restart (docs/guide-io.md)
+//   failure.ckp    when the run stops on an instability: the state it stopped in
 //
 // Defaults: a small column (L_i = 3 cm, A = 1.33) in a 2D 15 cm tank at 7 cells per mean diameter,
 // in the paper's most viscous fluid (η_f = 0.5 g/(cm s)), 0.5 s of flow, with the paper's coupling
@@ -72,6 +74,12 @@ int main(int argc, char** argv) {
     std::string probes;
     cli.option("--probes", probes,
                "probes NAME:x,z;NAME:x,z... (x in L_i, z in H_i; empty: C1-C7, docs/guide-cg.md)");
+    cli.option("--checkpoint-every", r.checkpoint_every,
+               "write the whole state to OUT/checkpoint.ckp every this many s of flow (atomic: "
+               "a run killed while writing keeps the previous one); 0: never");
+    cli.option("--restart", r.restart,
+               "continue the run a checkpoint holds (the same physics flags; output and cadence "
+               "flags and --t-end may differ); empty: a fresh run");
     cli.option("--out", r.out, "output folder");
     if (!cli.parse(argc, argv)) return 0;
     for (std::size_t b = 0; b < probes.size();) {
@@ -80,15 +88,16 @@ int main(int argc, char** argv) {
       b = e + 1;
     }
     r.inputs = cli.to_json();
+    r.physics = lbdem::examples::collapse::physics_flags(r.inputs);
     lbdem::require(r.dim == 2 || r.dim == 3, "--dim = ", r.dim, " must be 2 or 3");
     lbdem::require(r.cells_per_diameter >= 2, "--cells-per-diameter = ", r.cells_per_diameter,
                    " must be >= 2");
     lbdem::require(r.viscosity > 0 && r.fluid_density > 0,
                    "--viscosity and --fluid-density must be > 0");
     lbdem::require(r.t_end > 0 && r.csv_every > 0 && r.vtk_every >= 0 && r.snapshot_every >= 0 &&
-                       r.cg_every >= 0,
-                   "--t-end and --csv-every must be > 0, --vtk-every, --snapshot-every and "
-                   "--cg-every >= 0");
+                       r.cg_every >= 0 && r.checkpoint_every >= 0,
+                   "--t-end and --csv-every must be > 0, --vtk-every, --snapshot-every, "
+                   "--cg-every and --checkpoint-every >= 0");
     lbdem::require(seed >= 0, "--seed = ", seed, " must be >= 0");
     c.seed = unsigned(seed);
     c.validate();

@@ -22,6 +22,7 @@
 #include "lbdem/solver/cg_recorder.hpp"
 #include "lbdem/solver/cg_views.hpp"
 #include "lbdem/solver/output.hpp"
+#include "restart.hpp"
 
 namespace lbdem::examples::collapse {
 
@@ -39,11 +40,14 @@ struct Run {
   double t_end = 0.5;
   double csv_every = 0.005;
   double vtk_every = 0.05;
-  double snapshot_every = 0;  // particle + contact CSV snapshots for lbdem-cg (0: none)
-  double cg_every = 0.01;     // in-run coarse graining into out/cg (0: none)
+  double snapshot_every = 0;    // particle + contact CSV snapshots for lbdem-cg (0: none)
+  double cg_every = 0.01;       // in-run coarse graining into out/cg (0: none)
+  double checkpoint_every = 0;  // out/checkpoint.ckp every this many s of flow (0: none)
+  std::string restart;          // a checkpoint to continue from (empty: a fresh run)
   std::vector<std::string> probes;
   std::string out = "out/collapse";
   io::Json inputs;  // the command line's values (summary.json)
+  std::vector<std::pair<std::string, std::string>> physics;  // those a restart must repeat
 };
 
 /// The shortest Hooke contact time of the column's grains: two of the smallest (r (1 − p)),
@@ -110,9 +114,30 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
             << " DEM sub-steps per fluid step" << std::endl;
   dem::open_gate(s.dem(), walls, c);
 
+  // A restart rebuilds the same solver (the deposition is deterministic), then loads the state.
+  DriverState ds;
+  const long k0 = [&] {
+    if (r.restart.empty()) return 0L;
+    const io::CheckpointReader ckp(r.restart, checkpoint_kind);
+    require(ckp.version() == checkpoint_version, "--restart: '", r.restart, "' has version ",
+            ckp.version(), ", this driver reads ", checkpoint_version);
+    check_physics_flags(ckp, r.physics);
+    s.load(ckp, "solver");
+    ds.load(ckp);
+    std::cout << "restarting from " << r.restart << " at step " << s.steps() << " (t = " << s.time()
+              << " s)" << std::endl;
+    return s.steps();
+  }();
+  const std::string ckp_path = r.out + "/checkpoint.ckp";
+  std::string last_checkpoint;  // the last one this run wrote (kept after a failure)
+
   std::filesystem::create_directories(r.out);
-  io::CsvWriter front_csv(r.out + "/front.csv", {"t", "front", "height"});
+  const std::vector<std::string> front_header = {"t", "front", "height"};
+  io::CsvWriter front_csv = k0 > 0
+                                ? io::CsvWriter(r.out + "/front.csv", front_header, ds.front_rows)
+                                : io::CsvWriter(r.out + "/front.csv", front_header);
   io::Series particles(r.out, "particles", ".vtp"), fluid(r.out, "fluid", ".vti");
+  particles.resume(ds.particle_frames), fluid.resume(ds.fluid_frames);
   std::optional<cg::SnapshotSeries> snaps;  // the input of lbdem-cg --series
   if (r.snapshot_every > 0) snaps.emplace(r.out + "/snapshots");
   std::optional<solver::CgRecorder<double, D>> cg;
@@ -123,28 +148,46 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
     cg.emplace(solver::collapse_scene(c, s.dem().domain()), o);
   }
   std::optional<io::CsvWriter> limiter_csv;  // cells limited per step, momentum lost so far
-  if constexpr (limits)
-    limiter_csv.emplace(
-        r.out + "/limiter.csv",
-        std::vector<std::string>{"t", "limited_cells_per_step", "momentum_lost_Ns"});
+  if constexpr (limits) {
+    const std::vector<std::string> h = {"t", "limited_cells_per_step", "momentum_lost_Ns"};
+    if (k0 > 0)
+      limiter_csv.emplace(r.out + "/limiter.csv", h, ds.limiter_rows);
+    else
+      limiter_csv.emplace(r.out + "/limiter.csv", h);
+  }
   const auto every = [&](double dt) {
     return dt > 0 ? std::max(1L, std::lround(dt / s.dt())) : 0L;
   };
   const long steps = std::lround(std::ceil(r.t_end / s.dt()));
   const long csv_every = every(r.csv_every), vtk_every = every(r.vtk_every);
-  const long snap_every = every(r.snapshot_every);
+  const long snap_every = every(r.snapshot_every), ckp_every = every(r.checkpoint_every);
+  // The whole state between two steps, written atomically (a kill while writing keeps the last).
+  const auto save_checkpoint = [&](const std::string& path) {
+    io::CheckpointWriter w(path, checkpoint_kind, checkpoint_version);
+    write_physics_flags(w, r.physics);
+    s.save(w, "solver");
+    // the rows the checkpoint counts must be on disk before it is: a killed run keeps them
+    front_csv.flush();
+    if (limiter_csv) limiter_csv->flush();
+    ds.front_rows = front_csv.rows(), ds.limiter_rows = limiter_csv ? limiter_csv->rows() : 0;
+    ds.save(w);
+    w.commit();
+  };
   io::ProgressOptions popt;
   popt.cells = cells, popt.particles = double(n);
   io::Progress progress(steps, popt);
 
   // The last state recorded before a stop: the summary reports that, never a diverged one.
-  double front = 0, height = 0, t_front = 0, lim_window = 0, lim_cells = 0, lim_max = 0;
-  std::string failure;
-  long done = 0;
+  double &front = ds.front, &height = ds.height, &t_front = ds.t_front;
+  double &lim_window = ds.lim_window, &lim_cells = ds.lim_cells, &lim_max = ds.lim_max;
+  std::string failure, failure_checkpoint;
+  long done = k0;
   const auto wall1 = std::chrono::steady_clock::now();
   try {
-    for (long k = 0; k <= steps; ++k) {
-      if (k % csv_every == 0) {
+    for (long k = k0; k <= steps; ++k) {
+      // A restart's first step k0 had its outputs written before the checkpoint was.
+      const bool outputs = k > k0 || k0 == 0;
+      if (outputs && k % csv_every == 0) {
         std::tie(front, height) = dem::front_and_height(s.dem(), c);
         t_front = s.time();
         front_csv.row({s.time(), front, height});
@@ -153,13 +196,19 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
                             s.limiter_total().momentum.norm()});
         lim_window = 0;
       }
-      if (vtk_every > 0 && k % vtk_every == 0) {
+      if (outputs && vtk_every > 0 && k % vtk_every == 0) {
         particles.write(s.time(), [&](const auto& p) { solver::write_particles(s, p); });
         fluid.write(s.time(), [&](const auto& p) { solver::write_fluid(s, p); });
+        ds.particle_frames.push_back(s.time()), ds.fluid_frames.push_back(s.time());
       }
-      if (snaps && k % snap_every == 0) snaps->write(solver::snapshot_of(s.dem(), s.time()));
+      if (outputs && snaps && k % snap_every == 0)
+        snaps->write(solver::snapshot_of(s.dem(), s.time()));
       if (cg) cg->record(s.time(), s.dem());
       if (k == steps) break;
+      if (ckp_every > 0 && k > k0 && k % ckp_every == 0) {
+        save_checkpoint(ckp_path);
+        last_checkpoint = ckp_path;
+      }
       s.step();
       done = k + 1;
       if constexpr (limits) {
@@ -172,6 +221,22 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
     failure = e.what();
     std::cerr << "collapse: the run stopped at step " << done + 1 << " (t = " << s.time()
               << " s): " << failure << "\n";
+    // The state the run stopped in, for inspection (a restart from it diverges again); the
+    // last regular checkpoint stays as it was.
+    try {
+      failure_checkpoint = r.out + "/failure.ckp";
+      save_checkpoint(failure_checkpoint);
+      std::cerr << "collapse: the state at the failure is in " << failure_checkpoint << "\n";
+    } catch (const std::exception& w) {
+      failure_checkpoint.clear();
+      std::cerr << "collapse: could not write the failure state: " << w.what() << "\n";
+    }
+    if (!last_checkpoint.empty())
+      std::cerr << "collapse: the last good state is in " << last_checkpoint << "\n";
+    else if (ckp_every > 0 || k0 > 0)
+      std::cerr << "collapse: no checkpoint was written before the failure"
+                << (k0 > 0 ? " (this run restarted from " + r.restart + ")" : std::string())
+                << "\n";
   }
   progress.finish(done, s.time());
   if (cg) cg->finish();
@@ -198,7 +263,10 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
     j["failure"] = failure;
     j["stopped_at_step"] = double(done + 1);
     j["front_recorded_at"] = t_front;  // final_front and final_height are from this time
+    if (!last_checkpoint.empty()) j["last_checkpoint"] = last_checkpoint;
+    if (!failure_checkpoint.empty()) j["failure_checkpoint"] = failure_checkpoint;
   }
+  if (k0 > 0) j["restarted_from"] = r.restart, j["restarted_at_step"] = double(k0);
   if constexpr (limits) {
     io::Json lim = io::Json::object();
     lim["limited_cell_steps"] = lim_cells;
@@ -210,7 +278,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
   j["steps"] = double(done);
   j["wall_seconds_deposition"] = std::chrono::duration<double>(wall1 - wall0).count();
   j["wall_seconds_flow"] = flow_seconds;
-  j["mlups"] = cells * double(done) / std::max(flow_seconds, 1e-9) / 1e6;
+  j["mlups"] = cells * double(done - k0) / std::max(flow_seconds, 1e-9) / 1e6;
   io::write_json(r.out + "/summary.json", j);
   if (!failure.empty()) {
     std::cout << "stopped; last recorded at t = " << t_front << " s: L_f = " << front

@@ -24,6 +24,25 @@ add_test(NAME examples.collapse.channel_rough_base
 set_tests_properties(examples.collapse.channel_rough_base PROPERTIES
   PASS_REGULAR_EXPRESSION "run-out \\(L_f - L_i\\)/L_i = " LABELS "unit;driver_run" TIMEOUT 300)
 
+# Restart: a short collapse killed with SIGKILL after its first checkpoint and restarted from it
+# ends exactly as the same run uninterrupted (outputs and summary); a restart with another
+# physics flag is refused. A run that diverges keeps its last checkpoint, writes failure.ckp and
+# exits with code 3.
+add_test(NAME examples.collapse.restart_after_kill
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:collapse>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/collapse_restart -DEVERY=0.03
+          "-DARGS=--t-end;0.15;--length;0.015;--tank-length;0.045;--vtk-every;0.05;--cg-every;0"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/collapse_restart.cmake)
+set_tests_properties(examples.collapse.restart_after_kill PROPERTIES
+  LABELS "unit;driver_run" TIMEOUT 300)
+add_test(NAME examples.collapse.failure_keeps_checkpoints
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:collapse>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/collapse_failure -DEVERY=0.001
+          "-DARGS=--scheme;bb;--tau;0.6;--t-end;0.2;--length;0.015;--tank-length;0.045"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/collapse_failure.cmake)
+set_tests_properties(examples.collapse.failure_keeps_checkpoints PROPERTIES
+  LABELS "unit;driver_run" TIMEOUT 300)
+
 # Rondon, Pouliquen & Aussillous 2011 (Phys. Fluids 23:073301): a submerged column prepared loose
 # runs out further than the same column prepared dense (dense ≈ half the loose run-out). Two
 # 1 s collapses (~5 min each on two cores): validation label.
