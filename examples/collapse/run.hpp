@@ -132,8 +132,15 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
   std::string last_checkpoint;  // the last one this run wrote (kept after a failure)
 
   std::filesystem::create_directories(r.out);
+  // A restart into the folder of the saved run continues its files; into a new folder it starts
+  // them at the restart time.
+  const bool continued = k0 > 0 && std::filesystem::exists(r.out + "/front.csv");
+  if (k0 > 0 && !continued) {
+    ds.particle_frames.clear(), ds.fluid_frames.clear();
+    ds.front_rows = ds.limiter_rows = 0;
+  }
   const std::vector<std::string> front_header = {"t", "front", "height"};
-  io::CsvWriter front_csv = k0 > 0
+  io::CsvWriter front_csv = continued
                                 ? io::CsvWriter(r.out + "/front.csv", front_header, ds.front_rows)
                                 : io::CsvWriter(r.out + "/front.csv", front_header);
   io::Series particles(r.out, "particles", ".vtp"), fluid(r.out, "fluid", ".vti");
@@ -150,7 +157,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
   std::optional<io::CsvWriter> limiter_csv;  // cells limited per step, momentum lost so far
   if constexpr (limits) {
     const std::vector<std::string> h = {"t", "limited_cells_per_step", "momentum_lost_Ns"};
-    if (k0 > 0)
+    if (continued)
       limiter_csv.emplace(r.out + "/limiter.csv", h, ds.limiter_rows);
     else
       limiter_csv.emplace(r.out + "/limiter.csv", h);
@@ -186,7 +193,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
   try {
     for (long k = k0; k <= steps; ++k) {
       // A restart's first step k0 had its outputs written before the checkpoint was.
-      const bool outputs = k > k0 || k0 == 0;
+      const bool outputs = k > k0 || !continued;
       if (outputs && k % csv_every == 0) {
         std::tie(front, height) = dem::front_and_height(s.dem(), c);
         t_front = s.time();
