@@ -138,6 +138,48 @@ TEST(CgRecorder, StaticLatticeGivesItsKnownPhiInEveryRve2D) { static_lattice<2>(
 TEST(CgRecorder, StaticLatticeGivesItsKnownPhiInEveryRve3DSlab) { static_lattice<3>(2, "lat3"); }
 TEST(CgRecorder, SingleCubeRvesGiveTheSamePhi) { static_lattice<2>(1, "lat2b1"); }
 
+// A recorder saved to a checkpoint mid-series, the run killed after writing more frames, and a
+// fresh recorder loaded in the same folder writes the same files as one recorder throughout:
+// the series file (the killed run's later frames dropped), the .pvd, the probes, the stages.
+TEST(CgRecorder, ContinuesASavedSeriesAfterARestart) {
+  const double l = 0.009, a = l / 3;
+  auto s = lattice_system<2>(a, 30, 15, 1);
+  cg::study::CollapseScene scene;
+  scene.column_length = 0.036, scene.column_height = 0.036, scene.tank_length = 0.09;
+  const auto options = [&](const fs::path& dir) {
+    solver::CgRecorderOptions o;
+    o.out = dir;
+    o.vti_every = 2;
+    o.probes = {"A:0.5,0.5"};
+    return o;
+  };
+  const auto whole = scratch("whole"), parts = scratch("parts");
+  const auto time = [](int k) { return 0.003 * k; };
+  {
+    solver::CgRecorder<double, 2> rec(scene, options(whole));
+    for (int k = 0; k <= 20; ++k) rec.record(time(k), s);
+  }
+  const fs::path ckp = parts / "state.ckp";
+  {
+    solver::CgRecorder<double, 2> rec(scene, options(parts));
+    for (int k = 0; k <= 10; ++k) rec.record(time(k), s);
+    lbdem::io::CheckpointWriter w(ckp, "cg-test", 1);
+    rec.save(w, "cg");
+    w.commit();
+    // a frame more, then killed (here the destructor's finish() writes files the restarted
+    // recorder's finish() replaces; a killed run writes none)
+    for (int k = 11; k <= 14; ++k) rec.record(time(k), s);
+  }
+  {
+    solver::CgRecorder<double, 2> rec(scene, options(parts));
+    rec.load(lbdem::io::CheckpointReader(ckp, "cg-test"), "cg");
+    for (int k = 11; k <= 20; ++k) rec.record(time(k), s);
+    EXPECT_EQ(rec.frames(), 7);
+  }
+  for (const char* f : {"fields.cgs", "fields.pvd", "probe_A.csv", "stages.csv", "recorder.json"})
+    EXPECT_EQ(slurp(whole / f), slurp(parts / f)) << f;
+}
+
 // A dry 2D column collapse (dem/column_collapse.hpp: L_i = 12 d, A = 1, d = 3 mm), recorded from
 // the gate's opening for 0.4 s, then analysed by `lbdem-cg study`. ℓ = 1.5 d here (the paper's
 // 3 d would leave 4 cubes across this small column; its L_i is 10 ℓ). Checks: the frames, φ of

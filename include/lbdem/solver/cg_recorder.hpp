@@ -16,6 +16,8 @@
 //   fields.pvd, fields_NNNNN.vti   the same as VTK images (if options.vti; every vti_every frame)
 //   probe_<NAME>.csv, stages.csv   by finish(): the probes' time series with each sample's stage
 //                                  and the fast-flow span of every RVE (cg/study/output.hpp)
+// save()/load() carry the frames so far through a driver's checkpoint: a restarted run's
+// recorder continues the series in the same folder as if the run had not stopped.
 // The velocity gradient is that of the width-averaged field (its y derivative is 0, periodic slab
 // or side walls alike). Parts of grains below the base (a rough base) are not counted.
 #include <algorithm>
@@ -24,6 +26,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -35,6 +38,7 @@
 #include "lbdem/cg/study/stages.hpp"
 #include "lbdem/dem/domain.hpp"
 #include "lbdem/io/json.hpp"
+#include "lbdem/io/state_io.hpp"
 #include "lbdem/io/vtk.hpp"
 #include "lbdem/scenes/column_collapse.hpp"
 #include "lbdem/solver/cg_views.hpp"
@@ -160,6 +164,64 @@ class CgRecorder {
                                  spans[static_cast<std::size_t>(p.node)]);
   }
 
+  /// The frames so far (times, G per RVE, the probes' samples), the next frame's index and the
+  /// series file's length, for a checkpoint.
+  void save(io::CheckpointWriter& w, std::string_view prefix) const {
+    const auto n = [&](std::string_view x) { return io::record_name(prefix, x); };
+    w.write(n("interval"), opt_.interval);
+    w.write(n("t_start"), opt_.t_start);
+    w.write(n("rves"), static_cast<std::int64_t>(grid_.nodes.size()));
+    w.write(n("due"), static_cast<std::int64_t>(due_));
+    w.write(n("times"), times_), w.write(n("G"), G_), w.write(n("G_defined"), G_defined_);
+    const auto series = opt_.out / run_.series;
+    w.write(n("series_bytes"), static_cast<std::uint64_t>(writer_ && std::filesystem::exists(series)
+                                                              ? std::filesystem::file_size(series)
+                                                              : 0));
+    w.write(n("probes"), static_cast<std::int64_t>(probes_.size()));
+    for (std::size_t k = 0; k < probes_.size(); ++k) {
+      const auto& p = probes_[k];
+      const std::string q = n(message("probe", k));
+      w.write(q + "/t", p.t), w.write(q + "/flags", p.flags), w.write(q + "/state", p.state);
+      io::write_nested(w, q + "/values", p.values), io::write_nested(w, q + "/defined", p.defined);
+    }
+  }
+  /// Continues a saved recorder with the same options in the same folder: the series file and the
+  /// .pvd keep the saved frames (those a killed run wrote after its checkpoint are dropped) and
+  /// finish() covers every frame.
+  void load(const io::CheckpointReader& r, std::string_view prefix) {
+    const auto n = [&](std::string_view x) { return io::record_name(prefix, x); };
+    require(times_.empty() && !finished_, "solver::CgRecorder::load(): the recorder has recorded");
+    io::expect_same(r, n("interval"), opt_.interval, "coarse-graining interval", "recorder");
+    io::expect_same(r, n("t_start"), opt_.t_start, "coarse-graining start", "recorder");
+    io::expect_same(r, n("rves"), static_cast<std::int64_t>(grid_.nodes.size()), "RVEs",
+                    "recorder");
+    io::expect_same(r, n("probes"), static_cast<std::int64_t>(probes_.size()), "probes",
+                    "recorder");
+    std::int64_t due = 0;
+    r.read(n("due"), due);
+    due_ = static_cast<index_t>(due);
+    times_ = r.read_vector<double>(n("times"));
+    G_ = r.read_vector<double>(n("G"));
+    G_defined_ = r.read_vector<std::uint8_t>(n("G_defined"));
+    for (std::size_t k = 0; k < probes_.size(); ++k) {
+      auto& p = probes_[k];
+      const std::string q = n(message("probe", k));
+      p.t = r.read_vector<double>(q + "/t");
+      p.flags = r.read_vector<std::uint32_t>(q + "/flags");
+      p.state = r.read_vector<int>(q + "/state");
+      io::read_nested(r, q + "/values", p.values), io::read_nested(r, q + "/defined", p.defined);
+    }
+    std::uint64_t bytes = 0;
+    r.read(n("series_bytes"), bytes);
+    const auto series = opt_.out / run_.series;
+    if (bytes > 0 && std::filesystem::exists(series) && std::filesystem::file_size(series) > bytes)
+      std::filesystem::resize_file(series, bytes);  // frames written after the checkpoint
+    resume_frames_ = frames() > 0 ? frames() : -1;
+    if (opt_.vti)
+      for (index_t f = 0; f < frames(); ++f)
+        if (f % opt_.vti_every == 0) pvd_->add(times_[static_cast<std::size_t>(f)], vti_path(f));
+  }
+
   [[nodiscard]] const cg::study::StudyGrid<D>& grid() const { return grid_; }
   [[nodiscard]] const cg::FieldTable& last() const { return table_; }
   [[nodiscard]] index_t frames() const { return static_cast<index_t>(times_.size()); }
@@ -167,6 +229,11 @@ class CgRecorder {
   [[nodiscard]] const cg::study::StudyRun& run() const { return run_; }
 
  private:
+  [[nodiscard]] std::filesystem::path vti_path(index_t frame) const {
+    char name[64];
+    std::snprintf(name, sizeof name, "fields_%05lld.vti", static_cast<long long>(frame));
+    return opt_.out / name;
+  }
   [[nodiscard]] double next_time() const {
     return opt_.t_start + static_cast<double>(due_) * opt_.interval;
   }
@@ -177,14 +244,13 @@ class CgRecorder {
     engine_.bin(views_.particles, views_.contacts);
     cg::study::block_to_nodes(engine_.raw(), grid_.block, nodes_);
     table_ = cg::RheologyFields::evaluate(nodes_, opt_.rheology);
-    if (!writer_) writer_.emplace(opt_.out / run_.series, grid_.nodes, grid_.block, table_);
+    if (!writer_)
+      writer_.emplace(opt_.out / run_.series, grid_.nodes, grid_.block, table_, resume_frames_);
     writer_->write(t, table_);
     const index_t frame = frames();
     if (opt_.vti && frame % opt_.vti_every == 0) {
-      char name[64];
-      std::snprintf(name, sizeof name, "fields_%05lld.vti", static_cast<long long>(frame));
-      cg::write_vti(opt_.out / name, grid_.nodes, table_);
-      pvd_->add(t, opt_.out / name);
+      cg::write_vti(vti_path(frame), grid_.nodes, table_);
+      pvd_->add(t, vti_path(frame));
     }
     for (auto& p : probes_) p.append(t, table_);
     const index_t cG = table_.column("G");
@@ -208,6 +274,7 @@ class CgRecorder {
   std::vector<double> times_, G_;
   std::vector<std::uint8_t> G_defined_;
   index_t due_ = 0;
+  index_t resume_frames_ = -1;  ///< frames of a loaded series on disk (-1: a new series)
   bool finished_ = false;
 };
 

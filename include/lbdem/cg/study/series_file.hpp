@@ -29,6 +29,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "lbdem/cg/grid.hpp"
@@ -87,12 +88,13 @@ T get(const std::vector<char>& in, std::size_t at) {
 }
 }  // namespace detail
 
-/// Appends field tables of one grid to a series file (created or truncated on construction).
+/// Appends field tables of one grid to a series file (created or truncated on construction; or,
+/// with `frames_on_disk`, continued after that many frames: a restarted run's).
 class SeriesWriter {
  public:
   template <int D>
   SeriesWriter(const std::filesystem::path& path, const Grid<D>& grid, int block,
-               const FieldTable& layout)
+               const FieldTable& layout, index_t frames_on_disk = -1)
       : path_(path) {
     h_.dim = D;
     h_.block = block;
@@ -127,6 +129,24 @@ class SeriesWriter {
     detail::put(head, static_cast<std::uint32_t>(names.size()));
     head += names;
     for (const std::uint32_t u : h_.undefined_if) detail::put(head, u);
+    if (frames_on_disk >= 0) {  // the same header, then exactly that many whole frames
+      std::error_code ec;
+      const auto size = std::filesystem::file_size(path, ec);
+      std::string old(head.size(), '\0');
+      std::ifstream(path, std::ios::binary)
+          .read(old.data(), static_cast<std::streamsize>(old.size()));
+      require(!ec && old == head, "cg::study: '", path.string(),
+              "' is not the series to continue (another grid or field set)");
+      const auto want = static_cast<std::uintmax_t>(head.size()) +
+                        static_cast<std::uintmax_t>(frames_on_disk * h_.frame_bytes());
+      require(size >= want, "cg::study: '", path.string(), "' holds fewer than the ",
+              frames_on_disk, " frames to continue after");
+      std::filesystem::resize_file(path, want);
+      out_.open(path, std::ios::binary | std::ios::app);
+      require(out_.good(), "cg::study: cannot write '", path.string(), "'");
+      frames_ = frames_on_disk;
+      return;
+    }
     out_.open(path, std::ios::binary | std::ios::trunc);
     require(out_.good(), "cg::study: cannot write '", path.string(), "'");
     out_.write(head.data(), static_cast<std::streamsize>(head.size()));
