@@ -116,14 +116,15 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
 
   // A restart rebuilds the same solver (the deposition is deterministic), then loads the state.
   DriverState ds;
+  std::optional<io::CheckpointReader> ckp;  // until the coarse-graining recorder is loaded too
   const long k0 = [&] {
     if (r.restart.empty()) return 0L;
-    const io::CheckpointReader ckp(r.restart, checkpoint_kind);
-    require(ckp.version() == checkpoint_version, "--restart: '", r.restart, "' has version ",
-            ckp.version(), ", this driver reads ", checkpoint_version);
-    check_physics_flags(ckp, r.physics);
-    s.load(ckp, "solver");
-    ds.load(ckp);
+    ckp.emplace(r.restart, checkpoint_kind);
+    require(ckp->version() == checkpoint_version, "--restart: '", r.restart, "' has version ",
+            ckp->version(), ", this driver reads ", checkpoint_version);
+    check_physics_flags(*ckp, r.physics);
+    s.load(*ckp, "solver");
+    ds.load(*ckp);
     std::cout << "restarting from " << r.restart << " at step " << s.steps() << " (t = " << s.time()
               << " s)" << std::endl;
     return s.steps();
@@ -153,7 +154,19 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
     o.out = r.out + "/cg", o.interval = r.cg_every, o.grid.cell = 3 * c.diameter;
     o.rheology.eta_f = r.viscosity, o.rheology.rho_s = c.density, o.probes = r.probes;
     cg.emplace(solver::collapse_scene(c, s.dem().domain()), o);
+    // A restart into the saved run's folder continues its series (the same --cg-every); else
+    // the recorder starts at the restart.
+    if (continued && ckp && ckp->has("cg/interval")) {
+      double interval = 0;
+      ckp->read("cg/interval", interval);
+      if (interval == r.cg_every)
+        cg->load(*ckp, "cg");
+      else
+        warn(message("--restart: --cg-every ", r.cg_every, " differs from the checkpoint's ",
+                     interval, ": the coarse graining starts afresh at the restart"));
+    }
   }
+  ckp.reset();
   std::optional<io::CsvWriter> limiter_csv;  // cells limited per step, momentum lost so far
   if constexpr (limits) {
     const std::vector<std::string> h = {"t", "limited_cells_per_step", "momentum_lost_Ns"};
@@ -173,6 +186,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
     io::CheckpointWriter w(path, checkpoint_kind, checkpoint_version);
     write_physics_flags(w, r.physics);
     s.save(w, "solver");
+    if (cg) cg->save(w, "cg");
     // the rows the checkpoint counts must be on disk before it is: a killed run keeps them
     front_csv.flush();
     if (limiter_csv) limiter_csv->flush();
@@ -210,7 +224,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
       }
       if (outputs && snaps && k % snap_every == 0)
         snaps->write(solver::snapshot_of(s.dem(), s.time()));
-      if (cg) cg->record(s.time(), s.dem());
+      if (outputs && cg) cg->record(s.time(), s.dem());
       if (k == steps) break;
       if (ckp_every > 0 && k > k0 && k % ckp_every == 0) {
         save_checkpoint(ckp_path);

@@ -1,5 +1,6 @@
 # A collapse killed with SIGKILL after its checkpoint and restarted from it ends exactly as the
-# same run uninterrupted: front.csv and limiter.csv byte for byte, the summary's numbers equal.
+# same run uninterrupted: front.csv, limiter.csv, the .pvd series and the coarse graining's files
+# (with --cg-every in ARGS) byte for byte, the summary's numbers equal.
 # Then a restart with a changed physics flag is refused, naming the flag and both values.
 # -DEXE=... -DOUT=... -DARGS="--scheme;paper;..." -DEVERY=<checkpoint interval, s>
 file(REMOVE_RECURSE ${OUT})
@@ -39,7 +40,9 @@ if(NOT out MATCHES "restarting from .* at step [1-9]")
   message(FATAL_ERROR "the restarted run did not restart: ${out}")
 endif()
 
-foreach(f front.csv limiter.csv particles.pvd fluid.pvd)
+file(GLOB probes RELATIVE ${a} ${a}/cg/probe_*.csv)
+foreach(f front.csv limiter.csv particles.pvd fluid.pvd cg/fields.cgs cg/fields.pvd
+          cg/stages.csv cg/recorder.json ${probes})
   if(EXISTS ${a}/${f})
     file(READ ${a}/${f} x)
     file(READ ${b}/${f} y)
