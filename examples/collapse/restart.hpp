@@ -67,6 +67,7 @@ struct DriverState {
   double lim_window = 0, lim_cells = 0, lim_max = 0;
   std::uint64_t front_rows = 0, limiter_rows = 0;     ///< rows of front.csv and limiter.csv
   std::vector<double> particle_frames, fluid_frames;  ///< times of the VTK series' frames
+  std::vector<double> snapshots;                      ///< times of the --snapshot-every series
 
   void save(io::CheckpointWriter& w) const {
     w.write("driver/records",
@@ -74,6 +75,7 @@ struct DriverState {
     w.write("driver/rows", std::vector<std::uint64_t>{front_rows, limiter_rows});
     w.write("driver/particle_frames", particle_frames);
     w.write("driver/fluid_frames", fluid_frames);
+    w.write("driver/snapshots", snapshots);
   }
   void load(const io::CheckpointReader& r) {
     const auto rec = r.read_vector<double>("driver/records");
@@ -86,6 +88,7 @@ struct DriverState {
     front_rows = rows[0], limiter_rows = rows[1];
     particle_frames = r.read_vector<double>("driver/particle_frames");
     fluid_frames = r.read_vector<double>("driver/fluid_frames");
+    snapshots = r.read_vector<double>("driver/snapshots");
   }
 };
 

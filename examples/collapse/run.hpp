@@ -137,7 +137,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
   // them at the restart time.
   const bool continued = k0 > 0 && std::filesystem::exists(r.out + "/front.csv");
   if (k0 > 0 && !continued) {
-    ds.particle_frames.clear(), ds.fluid_frames.clear();
+    ds.particle_frames.clear(), ds.fluid_frames.clear(), ds.snapshots.clear();
     ds.front_rows = ds.limiter_rows = 0;
   }
   const std::vector<std::string> front_header = {"t", "front", "height"};
@@ -147,7 +147,10 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
   io::Series particles(r.out, "particles", ".vtp"), fluid(r.out, "fluid", ".vti");
   particles.resume(ds.particle_frames), fluid.resume(ds.fluid_frames);
   std::optional<cg::SnapshotSeries> snaps;  // the input of lbdem-cg --series
-  if (r.snapshot_every > 0) snaps.emplace(r.out + "/snapshots");
+  if (r.snapshot_every > 0) {
+    snaps.emplace(r.out + "/snapshots");
+    snaps->resume(ds.snapshots);
+  }
   std::optional<solver::CgRecorder<double, D>> cg;
   if (r.cg_every > 0) {
     solver::CgRecorderOptions o;
@@ -222,8 +225,10 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
         fluid.write(s.time(), [&](const auto& p) { solver::write_fluid(s, p); });
         ds.particle_frames.push_back(s.time()), ds.fluid_frames.push_back(s.time());
       }
-      if (outputs && snaps && k % snap_every == 0)
+      if (outputs && snaps && k % snap_every == 0) {
         snaps->write(solver::snapshot_of(s.dem(), s.time()));
+        ds.snapshots.push_back(s.time());
+      }
       if (outputs && cg) cg->record(s.time(), s.dem());
       if (k == steps) break;
       if (ckp_every > 0 && k > k0 && k % ckp_every == 0) {

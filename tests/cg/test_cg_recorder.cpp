@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "lbdem/cg/snapshot.hpp"
 #include "lbdem/cg/study/series_file.hpp"
 #include "lbdem/dem.hpp"
 #include "lbdem/scenes/column_collapse.hpp"
@@ -178,6 +179,29 @@ TEST(CgRecorder, ContinuesASavedSeriesAfterARestart) {
   }
   for (const char* f : {"fields.cgs", "fields.pvd", "probe_A.csv", "stages.csv", "recorder.json"})
     EXPECT_EQ(slurp(whole / f), slurp(parts / f)) << f;
+}
+
+// A snapshot series continued after a restart: the same index as one series throughout.
+TEST(SnapshotSeries, ResumesAfterTheSnapshotsOnDisk) {
+  const auto whole = scratch("snaps_whole"), parts = scratch("snaps_parts");
+  cg::Snapshot<2> snap;
+  const std::vector<double> times = {0.0, 0.1, 1.0 / 3.0};
+  {
+    cg::SnapshotSeries w(whole);
+    for (const double t : times) snap.t = t, w.write(snap);
+  }
+  {
+    cg::SnapshotSeries w(parts);
+    snap.t = times[0], w.write(snap);
+    snap.t = times[1], w.write(snap);
+  }
+  cg::SnapshotSeries w(parts);
+  w.resume({times[0], times[1]});
+  snap.t = times[2], w.write(snap);
+  EXPECT_EQ(w.size(), 3U);
+  EXPECT_EQ(slurp(whole / "series.csv"), slurp(parts / "series.csv"));
+  EXPECT_TRUE(fs::exists(parts / "particles_0002.csv"));
+  EXPECT_THROW(w.resume({0.0}), lbdem::InputError);
 }
 
 // A dry 2D column collapse (dem/column_collapse.hpp: L_i = 12 d, A = 1, d = 3 mm), recorded from

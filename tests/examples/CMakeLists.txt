@@ -31,7 +31,7 @@ set_tests_properties(examples.collapse.channel_rough_base PROPERTIES
 add_test(NAME examples.collapse.restart_after_kill
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:collapse>
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/collapse_restart -DEVERY=0.03
-          "-DARGS=--t-end;0.15;--length;0.015;--tank-length;0.045;--vtk-every;0.05;--cg-every;0.01"
+          "-DARGS=--t-end;0.15;--length;0.015;--tank-length;0.045;--vtk-every;0.05;--cg-every;0.01;--snapshot-every;0.05"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/collapse_restart.cmake)
 set_tests_properties(examples.collapse.restart_after_kill PROPERTIES
   LABELS "unit;driver_run" TIMEOUT 300)

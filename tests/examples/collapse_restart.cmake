@@ -1,6 +1,7 @@
 # A collapse killed with SIGKILL after its checkpoint and restarted from it ends exactly as the
-# same run uninterrupted: front.csv, limiter.csv, the .pvd series and the coarse graining's files
-# (with --cg-every in ARGS) byte for byte, the summary's numbers equal.
+# same run uninterrupted: front.csv, limiter.csv, the .pvd series, the coarse graining's files and
+# the snapshots (with --cg-every and --snapshot-every in ARGS) byte for byte, the summary's
+# numbers equal.
 # Then a restart with a changed physics flag is refused, naming the flag and both values.
 # -DEXE=... -DOUT=... -DARGS="--scheme;paper;..." -DEVERY=<checkpoint interval, s>
 file(REMOVE_RECURSE ${OUT})
@@ -41,8 +42,9 @@ if(NOT out MATCHES "restarting from .* at step [1-9]")
 endif()
 
 file(GLOB probes RELATIVE ${a} ${a}/cg/probe_*.csv)
+file(GLOB snapshots RELATIVE ${a} ${a}/snapshots/*.csv)
 foreach(f front.csv limiter.csv particles.pvd fluid.pvd cg/fields.cgs cg/fields.pvd
-          cg/stages.csv cg/recorder.json ${probes})
+          cg/stages.csv cg/recorder.json ${probes} ${snapshots})
   if(EXISTS ${a}/${f})
     file(READ ${a}/${f} x)
     file(READ ${b}/${f} y)

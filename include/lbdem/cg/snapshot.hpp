@@ -315,18 +315,33 @@ class SnapshotSeries {
     std::snprintf(pn, sizeof pn, "particles_%04zu.csv", count_);
     std::snprintf(cn, sizeof cn, "contacts_%04zu.csv", count_);
     write_snapshot(s, (dir_ / pn).string(), (dir_ / cn).string());
-    std::ostringstream row;
-    row.precision(17);
-    row << s.t << ',' << pn << ',' << cn << '\n';
-    index_ += row.str();
-    std::ofstream f(dir_ / "series.csv");
-    require(f.good(), "cg: cannot write '", (dir_ / "series.csv").string(), "'");
-    f << "t,particles,contacts\n" << index_;
-    ++count_, last_t_ = s.t;
+    add(s.t, pn, cn);
+  }
+  /// Continues a series an earlier run wrote (a restart): snapshots 0 .. times.size() − 1 are on
+  /// disk at those times; the index lists them again and the next write() numbers on.
+  void resume(const std::vector<double>& times) {
+    require(count_ == 0, "cg: SnapshotSeries: resume() after write()");
+    for (const double t : times) {
+      char pn[40], cn[40];
+      std::snprintf(pn, sizeof pn, "particles_%04zu.csv", count_);
+      std::snprintf(cn, sizeof cn, "contacts_%04zu.csv", count_);
+      add(t, pn, cn);
+    }
   }
   [[nodiscard]] std::size_t size() const { return count_; }
 
  private:
+  void add(double t, const char* pn, const char* cn) {
+    std::ostringstream row;
+    row.precision(17);
+    row << t << ',' << pn << ',' << cn << '\n';
+    index_ += row.str();
+    std::ofstream f(dir_ / "series.csv");
+    require(f.good(), "cg: cannot write '", (dir_ / "series.csv").string(), "'");
+    f << "t,particles,contacts\n" << index_;
+    ++count_, last_t_ = t;
+  }
+
   std::filesystem::path dir_;
   std::string index_;
   std::size_t count_ = 0;
