@@ -10,5 +10,6 @@
 #include "lbdem/io/progress.hpp"
 #include "lbdem/io/reference_profile.hpp"
 #include "lbdem/io/series.hpp"
+#include "lbdem/io/state_io.hpp"
 #include "lbdem/io/vtk.hpp"
 #include "lbdem/io/vtk_reader.hpp"
