@@ -6,7 +6,8 @@
 #
 #   scripts/coupling/random_drag_study.sh DRAG_ARRAY [RUN_DIR]
 #
-# One process at a time (OMP_NUM_THREADS=1), one folder per run in RUN_DIR (default
+# Steady to 1e-6 per 100 steps within 30,000 steps. One process at a time (OMP_NUM_THREADS=1),
+# one folder per run in RUN_DIR (default
 # ./random_drag_runs); a folder that holds a summary.json is not run again. Prints the table of
 # the mean relative error over the seeds (and its spread) per scheme, phi and cells/d.
 # Environment: STUDY_TABLES_ONLY=1 prints the table only; STUDY_BUDGET_S=N starts no run after
