@@ -11,7 +11,8 @@
 # ./random_drag_runs); a folder that holds a summary.json is not run again. Prints the table of
 # the mean relative error over the seeds (and its spread) per scheme, phi and cells/d.
 # Environment: STUDY_TABLES_ONLY=1 prints the table only; STUDY_BUDGET_S=N starts no run after
-# N wall seconds; STUDY_MAX_CPD=N skips the resolutions above N.
+# N wall seconds; STUDY_MAX_CPD=N skips the resolutions above N; STUDY_CPDS="7" and
+# STUDY_SEEDS="3 4 5" set the resolutions and packings run (default "5 7 10 14" and "1 2").
 set -u
 if [ $# -lt 1 ]; then
   echo "usage: $0 DRAG_ARRAY [RUN_DIR]" >&2
@@ -40,9 +41,9 @@ run() {
   echo "$(basename "$dir") rc=$? $(tail -1 "$dir/time.txt")" >&2
 }
 
-for n in 5 7 10 14; do
+for n in ${STUDY_CPDS:-5 7 10 14}; do
   for phi in 0.6 0.55 0.5; do
-    for seed in 1 2; do
+    for seed in ${STUDY_SEEDS:-1 2}; do
       run paper tau $phi $n $seed
       run nt linear $phi $n $seed
       run nt tau $phi $n $seed
