@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
     cli.option("--checkpoint-every", r.checkpoint_every,
                "write the whole state to OUT/checkpoint.ckp every this many s of flow (atomic: "
                "a run killed while writing keeps the previous one); 0: never");
+    cli.option("--checkpoint-wall", r.checkpoint_wall,
+               "also write it every this many s of wall time (for a run that a queue may kill); "
+               "0: never");
     cli.option("--restart", r.restart,
                "continue the run a checkpoint holds (the same physics flags; output and cadence "
                "flags and --t-end may differ); empty: a fresh run");
@@ -95,9 +98,9 @@ int main(int argc, char** argv) {
     lbdem::require(r.viscosity > 0 && r.fluid_density > 0,
                    "--viscosity and --fluid-density must be > 0");
     lbdem::require(r.t_end > 0 && r.csv_every > 0 && r.vtk_every >= 0 && r.snapshot_every >= 0 &&
-                       r.cg_every >= 0 && r.checkpoint_every >= 0,
+                       r.cg_every >= 0 && r.checkpoint_every >= 0 && r.checkpoint_wall >= 0,
                    "--t-end and --csv-every must be > 0, --vtk-every, --snapshot-every, "
-                   "--cg-every and --checkpoint-every >= 0");
+                   "--cg-every, --checkpoint-every and --checkpoint-wall >= 0");
     lbdem::require(seed >= 0, "--seed = ", seed, " must be >= 0");
     c.seed = unsigned(seed);
     c.validate();

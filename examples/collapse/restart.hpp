@@ -21,8 +21,8 @@ inline constexpr std::uint64_t checkpoint_version = 1;
 /// outputs, their cadences, the end time and the checkpointing itself.
 inline std::vector<std::pair<std::string, std::string>> physics_flags(const io::Json& inputs) {
   static const std::set<std::string> not_physics = {
-      "out",      "t-end",  "csv-every",        "vtk-every", "snapshot-every",
-      "cg-every", "probes", "checkpoint-every", "restart"};
+      "out",      "t-end",  "csv-every",        "vtk-every",       "snapshot-every",
+      "cg-every", "probes", "checkpoint-every", "checkpoint-wall", "restart"};
   std::vector<std::pair<std::string, std::string>> flags;
   for (const std::string& k : inputs.keys())
     if (!not_physics.count(k)) flags.emplace_back(k, inputs[k].dump(0));

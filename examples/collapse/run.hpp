@@ -43,6 +43,7 @@ struct Run {
   double snapshot_every = 0;    // particle + contact CSV snapshots for lbdem-cg (0: none)
   double cg_every = 0.01;       // in-run coarse graining into out/cg (0: none)
   double checkpoint_every = 0;  // out/checkpoint.ckp every this many s of flow (0: none)
+  double checkpoint_wall = 0;   // ... and every this many s of wall time (0: none)
   std::string restart;          // a checkpoint to continue from (empty: a fresh run)
   std::vector<std::string> probes;
   std::string out = "out/collapse";
@@ -207,6 +208,7 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
   std::string failure, failure_checkpoint;
   long done = k0;
   const auto wall1 = std::chrono::steady_clock::now();
+  auto last_wall = wall1;  // the last checkpoint by wall time
   try {
     for (long k = k0; k <= steps; ++k) {
       // A restart's first step k0 had its outputs written before the checkpoint was.
@@ -231,9 +233,14 @@ int simulate(dem::ColumnCollapse<double>& c, const Run& r, MakeCollision make_co
       }
       if (outputs && cg) cg->record(s.time(), s.dem());
       if (k == steps) break;
-      if (ckp_every > 0 && k > k0 && k % ckp_every == 0) {
+      const auto now = std::chrono::steady_clock::now();
+      const bool wall_due =
+          r.checkpoint_wall > 0 &&
+          std::chrono::duration<double>(now - last_wall).count() >= r.checkpoint_wall;
+      if (k > k0 && ((ckp_every > 0 && k % ckp_every == 0) || wall_due)) {
         save_checkpoint(ckp_path);
         last_checkpoint = ckp_path;
+        last_wall = now;
       }
       s.step();
       done = k + 1;

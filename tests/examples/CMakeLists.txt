@@ -41,6 +41,13 @@ if(TARGET collapse AND TARGET lbdem-cg)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/collapse_failure.cmake)
   set_tests_properties(examples.collapse.failure_keeps_checkpoints PROPERTIES
     LABELS "unit;driver_run" TIMEOUT 300)
+  add_test(NAME examples.collapse.checkpoint_by_wall_time
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:collapse>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/collapse_wall_checkpoint
+            "-DARGS=--t-end;0.005;--length;0.015;--tank-length;0.045"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/collapse_wall_checkpoint.cmake)
+  set_tests_properties(examples.collapse.checkpoint_by_wall_time PROPERTIES
+    LABELS "unit;driver_run" TIMEOUT 300)
 
   # Rondon, Pouliquen & Aussillous 2011 (Phys. Fluids 23:073301): a submerged column prepared loose
   # runs out further than the same column prepared dense (dense ≈ half the loose run-out). Two
