@@ -95,6 +95,17 @@ if(TARGET drag_array)
       PASS_REGULAR_EXPRESSION "phi 0.125  L 12 .* K [0-9.]+ .*steps 200 \\(not converged\\)")
   endforeach()
 endif()
+# The paper's configuration resolves the drag of a random packing at 14 cells/d (phi = 0.55, the
+# collapse's tau; +1.8 % for this packing, docs/validation-coupling.md): within 10 %.
+if(TARGET drag_array)
+  add_test(NAME examples.drag_array.random_packing_van_der_hoef
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:drag_array>
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/drag_random -DTOL=0.1
+            "-DARGS=--phi;0.55;--spheres;54;--seed;1;--cells-per-diameter;14;--tau;0.556;--u;5e-4;--scheme;paper;--max-steps;30000;--tolerance;1e-6"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/drag_random_reference.cmake)
+  set_tests_properties(examples.drag_array.random_packing_van_der_hoef PROPERTIES
+    LABELS "unit;driver_run" TIMEOUT 300)
+endif()
 if(TARGET settling_sphere)
   foreach(_scheme paper nt superposition bb)
     add_test(NAME examples.settling_sphere.${_scheme}
