@@ -10,8 +10,10 @@
 #     (build/clang): the unit tests, the DEM drivers and lbdem-cg that they run, and the reader
 #     fuzz harnesses; clang-tidy on the harnesses (tools/tidy.sh); the fast suite under the
 #     sanitizers, which includes a 10 s fuzz run per reader (ctest label fuzz), without the
-#     driver simulations (label driver_run) and the six unit tests that take 30-100 s each
-#     under ASan (long physics runs whose code the shorter tests cover; g++ runs them all).
+#     driver simulations (label driver_run) and the fifteen unit tests that take 30-100 s each
+#     under ASan (long physics runs whose code the shorter tests cover; g++ runs them all), and
+#     without the thread-count tests (solver_thread_tests, not built there: they compare runs
+#     bit for bit, which the sanitizers do not check).
 # The fast suite is `ctest -LE validation`; run the long validations with
 #   ctest --test-dir build/gcc -L validation --output-on-failure
 set -euo pipefail
@@ -41,5 +43,10 @@ export UBSAN_OPTIONS=print_stacktrace=1
 long_under_asan="Solver.VirtualMassStabilisesALightSphereAndKeepsTheDrag|PaperCoupling.PaperModelBounds"
 long_under_asan+="|DemStatics.PackingDenseVersusLoose|CgRecorder.DryColumnCollapseRecordedAndStudied"
 long_under_asan+="|Solver.BedAtRestStaysAtRest$|PoiseuillePressure.MRTSecondOrder"
+long_under_asan+="|DemStatics.SettledPileFloorForceEqualsWeight|DemPile.SlabStressEquals"
+long_under_asan+="|CavityCI.TRTAndMRTMatchGhiaRe100TwoGrid|Solver.BedAtRestStaysAtRestBounceBack"
+long_under_asan+="|Solver.VirtualMassLightSphereComesToRestAgainstTheCeiling"
+long_under_asan+="|Solver.HydrostaticBuoyancyInBothMode|PoiseuillePressure.(BGKSecondOrderBothPatterns|TRTSecondOrder)"
+long_under_asan+="|TaylorGreen3D.ViscosityWithinOnePercentD3Q19AndD3Q27"
 ctest --test-dir build/clang -LE "validation|driver_run" -E "$long_under_asan" -j "$jobs" \
       --output-on-failure --timeout 600

@@ -1,5 +1,9 @@
-lbdem_add_test(solver_tests SOURCES test_solver.cpp test_paper_model.cpp test_bounce_back_regime.cpp
-               test_thread_determinism.cpp)
+lbdem_add_test(solver_tests SOURCES test_solver.cpp test_paper_model.cpp test_bounce_back_regime.cpp)
+# 1 vs 2 threads bit for bit: not under AddressSanitizer (it checks memory, not the bits; tools/
+# test.sh), under ThreadSanitizer yes.
+if(NOT LBDEM_SANITIZE MATCHES "address")
+  lbdem_add_test(solver_thread_tests SOURCES test_thread_determinism.cpp)
+endif()
 lbdem_add_test(solver_checkpoint_tests SOURCES test_checkpoint_restart.cpp)
 lbdem_add_test(solver_validation SOURCES validation_solver.cpp LABELS validation)
 lbdem_add_test(solver_output_tests SOURCES test_output.cpp)
