@@ -27,14 +27,7 @@ using Grains2f = dem::Model<float, 2, dem::PaperLaw>;
 using Grains3d = dem::Model<double, 3, dem::PaperLaw>;
 using Gas2d = dem::Model<double, 2, Elastic, dem::ShadowCorrectedVerlet>;
 
-class DemCheckpoint : public ::testing::Test {
- protected:
-#if defined(_OPENMP)
-  void SetUp() override { before_ = omp_get_max_threads(), omp_set_num_threads(1); }
-  void TearDown() override { omp_set_num_threads(before_); }
-  int before_ = 1;
-#endif
-};
+class DemCheckpoint : public lbdem_test::OneThread {};
 
 /// `side`^D grains of 1 mm radius, 0.5 mm apart, with random velocities; bounded: a box of walls
 /// whose lid moves down at `lid_speed`, gravity, friction; periodic: an elastic gas.

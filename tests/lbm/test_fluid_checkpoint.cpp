@@ -27,14 +27,7 @@ using Cavity2f = lbm::Fluid<D2Q9, float, lbm::BGK<D2Q9, float>, lbm::AA, lbm::Gu
                             lbm::NoHook, lbm::PopulationLimiter>;
 using Channel3d = lbm::Fluid<D3Q19, double, lbm::TRT<D3Q19, double>>;
 
-class FluidCheckpoint : public ::testing::Test {
- protected:
-#if defined(_OPENMP)
-  void SetUp() override { before_ = omp_get_max_threads(), omp_set_num_threads(1); }
-  void TearDown() override { omp_set_num_threads(before_); }
-  int before_ = 1;
-#endif
-};
+class FluidCheckpoint : public lbdem_test::OneThread {};
 
 lbm::Domain<2> cavity(index_t n) {
   lbm::Domain<2> d;

@@ -41,14 +41,7 @@ using Bb3d = BbModel<double, D3Q19>;
 using Bb2f = BbModel<float, D2Q9>;
 using Paper2d = solver::PaperModel<double, D2Q9>;
 
-class OneThread : public ::testing::Test {
- protected:
-#if defined(_OPENMP)
-  void SetUp() override { before_ = omp_get_max_threads(), omp_set_num_threads(1); }
-  void TearDown() override { omp_set_num_threads(before_); }
-  int before_ = 1;
-#endif
-};
+using lbdem_test::OneThread;
 
 /// A closed box (periodic across) of a viscous liquid (ν = 10⁻⁴ m²/s) with a few grains: one
 /// resting on the floor, two colliding (in contact across the checkpoint), one falling (the

@@ -12,7 +12,21 @@
 
 #include "lbdem/dem/particles.hpp"
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace lbdem_test {
+
+/// A fixture that runs its test on one OpenMP thread and restores the count after it.
+class OneThread : public ::testing::Test {
+ protected:
+#if defined(_OPENMP)
+  void SetUp() override { before_ = omp_get_max_threads(), omp_set_num_threads(1); }
+  void TearDown() override { omp_set_num_threads(before_); }
+  int before_ = 1;
+#endif
+};
 
 /// Whether two arrays hold the same bits (memcmp, not ==: -0.0 vs 0.0 and NaN payloads count).
 template <class A>
